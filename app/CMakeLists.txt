@@ -16,3 +16,7 @@ add_executable(formflight main.cpp)
 # The binary sits at the top of the build tree: ./build/formflight.
 set_target_properties(formflight PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(formflight PRIVATE formflight_app_core)
+
+# `formflight paper` draws its figures with PLplot's cairo drivers (Debian libplplot-dev, plplot-driver-cairo).
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+target_link_libraries(formflight_app_core PUBLIC PkgConfig::PLPLOT)

@@ -1,0 +1,44 @@
+// `formflight paper --out DIR [--quick] [--force] [--jobs N] [--quiet]`: reproduces the figures and
+// numbers of Mikkola & Prioroc (docs/PAPER.md). Exit codes: 0 done (even when a number falls
+// outside its tolerance: the report says so), 1 I/O failure, 2 bad input (non-empty DIR without
+// --force, no PLplot cairo driver), 3 an experiment stopped on a physical event.
+#include <cstdio>
+#include <memory>
+
+#include "app/atomic_file.hpp"
+#include "app/commands.hpp"
+#include "app/paper_run.hpp"
+
+namespace ff {
+
+void add_paper_command(CLI::App& root, int& exit_code) {
+  auto options = std::make_shared<paper::PaperOptions>();
+  auto out = std::make_shared<std::string>();
+  CLI::App* cmd = root.add_subcommand("paper", "reproduce the paper's figures and numbers (report.md, report.html)");
+  cmd->add_option("--out", *out, "output folder (must be empty or absent unless --force)")->required();
+  cmd->add_flag("--quick", options->quick, "shorter runs (1e4 tu instead of 1e5 tu), every figure still drawn");
+  cmd->add_flag("--force", options->force, "write into a non-empty folder, replacing the report's files");
+  cmd->add_option("--jobs", options->jobs, "experiments run in parallel (default: hardware threads)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--quiet", options->quiet, "no progress lines on stderr");
+  cmd->callback([options, out, &exit_code] {
+    options->out_dir = *out;
+    try {
+      const paper::PaperOutcome outcome = paper::run_paper(*options);
+      exit_code = kExitOk;
+      for (const paper::ExperimentResult& r : outcome.report.results) {
+        if (r.status == "ok") continue;
+        std::fprintf(stderr, "formflight paper: experiment %s stopped: %s\n", r.spec.id.c_str(), r.status.c_str());
+        exit_code = kExitPhysicalEvent;
+      }
+    } catch (const paper::PaperInputError& e) {
+      std::fprintf(stderr, "formflight paper: %s\n", e.what());
+      exit_code = kExitBadInput;
+    } catch (const IoError& e) {
+      std::fprintf(stderr, "formflight paper: %s\n", e.what());
+      exit_code = kExitFailure;
+    }
+  });
+}
+
+}  // namespace ff

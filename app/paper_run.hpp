@@ -1,0 +1,35 @@
+#pragma once
+// `formflight paper` as a library call: runs the experiments on worker threads, draws the figures
+// on the calling thread (PLplot is not thread-safe), writes DIR/figures/*.png|svg, DIR/report.md,
+// DIR/report.html and DIR/timings.json, each file written under a temporary name and renamed.
+#include <filesystem>
+#include <stdexcept>
+
+#include "app/paper_report.hpp"
+
+namespace ff::paper {
+
+struct PaperOptions {
+  std::filesystem::path out_dir;
+  bool quick = false;
+  bool force = false;  // allow a non-empty out_dir (known files are replaced)
+  int jobs = 0;        // worker threads; <= 0: std::thread::hardware_concurrency()
+  bool quiet = false;  // no progress lines on stderr
+};
+
+// A user error: non-empty output folder without force, missing plot driver.
+class PaperInputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct PaperOutcome {
+  ReportInput report;
+  double wall_seconds = 0.0;
+  int jobs = 1;
+};
+
+// Throws PaperInputError, IoError (app/atomic_file.hpp) or what an experiment throws.
+PaperOutcome run_paper(const PaperOptions& options);
+
+}  // namespace ff::paper
