@@ -89,6 +89,14 @@ std::vector<std::size_t> half_swing_maxima(const std::vector<double>& avg) {
   return maxima;
 }
 
+// The co-rotating frame of the barycentre (position and velocity averaged over the satellites):
+// its z axis is the normal of the formation's mean orbital plane, the paper's reference for Fig. 12.
+HillFrame barycentre_frame(const FormationState& s) {
+  Vec3 v = Vec3::Zero();
+  for (const Vec3& vk : s.v) v += vk;
+  return HillFrame::of(barycentre(s), v / static_cast<double>(s.size()));
+}
+
 }  // namespace
 
 ExperimentResult run_experiment(const ExperimentSpec& spec, const std::function<void(double)>& progress) {
@@ -137,9 +145,10 @@ ExperimentResult run_experiment(const ExperimentSpec& spec, const std::function<
     if (n >= 3 && k % snapshot_every == 0) {
       out.snapshot_t_tu.push_back(t);
       std::vector<std::array<double, 3>> snap;
+      const HillFrame frame = barycentre_frame(s);
       const Vec3 centre = barycentre(s);
       for (std::size_t j = 0; j < n; ++j) {
-        const Vec3 p = hill_position(s, 0, centre, j);
+        const Vec3 p = frame.components(s.r[j] - centre);
         snap.push_back({units::re_to_km(p.x()), units::re_to_km(p.y()), units::re_to_km(p.z())});
       }
       out.snapshots.push_back(std::move(snap));
@@ -173,9 +182,10 @@ ExperimentResult run_experiment(const ExperimentSpec& spec, const std::function<
       mean_pair /= pairs;
       if (t <= size_window_tu) size_start_sum += mean_pair, ++size_start_n;
       if (t >= spec.duration_tu - size_window_tu) size_end_sum += mean_pair, ++size_end_n;
+      const HillFrame frame = barycentre_frame(s);
       const Vec3 centre = barycentre(s);
       for (std::size_t j = 0; j < n; ++j) {
-        const Vec3 p = hill_position(s, 0, centre, j);
+        const Vec3 p = frame.components(s.r[j] - centre);
         max_z = std::max(max_z, std::abs(p.z()));
         max_in_plane = std::max(max_in_plane, std::hypot(p.x(), p.y()));
       }

@@ -52,7 +52,8 @@ struct ExperimentResult {
   std::vector<double> theta_avg_rad;  // theta averaged over one Keplerian period (NaN at the ends)
   std::vector<PairSummary> pairs;     // RunStatistics of `formflight run`
   std::vector<RelativeCurve> curves;  // two satellites: one per maximum of |averaged theta|
-  // Three or more satellites: positions relative to the barycentre in satellite 1's Hill frame (km),
+  // Three or more satellites: positions relative to the barycentre in the barycentre's co-rotating
+  // frame (x radial, y along-track, z normal to the mean orbital plane; km),
   // snapshots[j][k] for snapshot j and satellite k, at snapshot_t_tu[j].
   std::vector<double> snapshot_t_tu;
   std::vector<std::vector<std::array<double, 3>>> snapshots;

@@ -299,7 +299,7 @@ std::vector<Figure> paper_figures(const std::vector<ExperimentResult>& results) 
     f.caption = format(
         "Fig. 12. Three satellites (recipe: a + (k-1) km, omega + (k-1) 120 deg, M - (k-1) 120 deg, e = 0.01, i = 30 "
         "deg), J2, thrusters of 1e-6 g along the mean direction away from the other two, dop853; positions relative to "
-        "the barycentre in satellite 1's co-rotating frame at %.0f instants over %.0f tu, dots growing with time (small: "
+        "the barycentre in the barycentre's co-rotating frame at %.0f instants over %.0f tu, dots growing with time (small: "
         "start, large: end).",
         static_cast<double>(n_snap), tri.spec.duration_tu);
     figures.push_back(std::move(f));

@@ -211,6 +211,32 @@ void render_with_device(const Figure& f, const char* device, const std::filesyst
   plend1();
 }
 
+// cairo names each SVG surface "surfaceN" from a process-wide counter, so the same figure drawn
+// later in a process would get other ids; renumber them in order of appearance (1, 2, ...).
+std::string renumber_svg_surfaces(const std::string& svg) {
+  static const std::string kPrefix = "surface";
+  std::string out;
+  std::vector<std::string> seen;
+  std::size_t k = 0;
+  while (k < svg.size()) {
+    const std::size_t at = svg.find(kPrefix, k);
+    if (at == std::string::npos) break;
+    std::size_t end = at + kPrefix.size();
+    while (end < svg.size() && svg[end] >= '0' && svg[end] <= '9') ++end;
+    out.append(svg, k, end - k);
+    if (end > at + kPrefix.size()) {
+      const std::string id = svg.substr(at + kPrefix.size(), end - at - kPrefix.size());
+      auto it = std::find(seen.begin(), seen.end(), id);
+      if (it == seen.end()) it = seen.insert(seen.end(), id);
+      out.resize(out.size() - id.size());
+      out += std::to_string(it - seen.begin() + 1);
+    }
+    k = end;
+  }
+  out.append(svg, k, std::string::npos);
+  return out;
+}
+
 std::string read_all(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError("cannot read the plot " + path.string());
@@ -241,6 +267,7 @@ void render_figure(const Figure& figure, const std::filesystem::path& dir) {
     render_with_device(figure, format.device, temp);
     std::string bytes = read_all(temp);
     std::filesystem::remove(temp);
+    if (std::string(format.extension) == ".svg") bytes = renumber_svg_surfaces(bytes);
     if (bytes.empty()) throw IoError("PLplot wrote an empty " + std::string(format.extension) + " for " + figure.name);
     write_file_atomically(dir / (figure.name + format.extension), bytes);
   }
