@@ -279,7 +279,7 @@ std::vector<Figure> paper_figures(const std::vector<ExperimentResult>& results) 
 
   // Fig. 12: the triangle around its barycentre, dots growing with time.
   {
-    Figure f{"fig12_triangle", "", 1400, 760};
+    Figure f{"fig12_triangle", "", 1400, 600};
     PlotSpec p{"along-track offset from the barycentre (km)", "radial offset from the barycentre (km)",
                "Three satellites around their barycentre"};
     p.equal_aspect = true;
@@ -295,12 +295,24 @@ std::vector<Figure> paper_figures(const std::vector<ExperimentResult>& results) 
       }
       p.series.push_back(std::move(s));
     }
+    // The triangle itself at the first and at the last snapshot.
+    for (const bool last : {false, true}) {
+      if (n_snap == 0) break;
+      const auto& snap = tri.snapshots[last ? n_snap - 1 : 0];
+      Series t(last ? "triangle at the end" : "triangle at the start", last ? kBlack : kGrey, false, 1.6);
+      t.dashed = !last;
+      for (std::size_t k = 0; k <= snap.size(); ++k) {
+        t.x.push_back(snap[k % snap.size()][1]);
+        t.y.push_back(snap[k % snap.size()][0]);
+      }
+      p.series.push_back(std::move(t));
+    }
     f.panels.push_back(std::move(p));
     f.caption = format(
         "Fig. 12. Three satellites (recipe: a + (k-1) km, omega + (k-1) 120 deg, M - (k-1) 120 deg, e = 0.01, i = 30 "
         "deg), J2, thrusters of 1e-6 g along the mean direction away from the other two, dop853; positions relative to "
         "the barycentre in the barycentre's co-rotating frame at %.0f instants over %.0f tu, dots growing with time (small: "
-        "start, large: end).",
+        "start, large: end); the triangle at the first snapshot (grey, dashed) and at the last (black).",
         static_cast<double>(n_snap), tri.spec.duration_tu);
     figures.push_back(std::move(f));
   }

@@ -30,7 +30,7 @@ const std::map<std::string, std::pair<int, int>>& expected_figures() {
       {"fig05_extreme_orbits", {1400, 700}},          {"fig06_eccentricities", {1200, 650}},
       {"fig07_second_derivative_vs_power", {1200, 650}}, {"fig08_curves_full_xy", {1400, 700}},
       {"fig09_curves_j2_xy", {1400, 700}},            {"fig10_curves_full_one_thruster_xy", {1400, 700}},
-      {"fig11_curves_full_xz", {1400, 700}},          {"fig12_triangle", {1400, 760}}};
+      {"fig11_curves_full_xz", {1400, 700}},          {"fig12_triangle", {1400, 600}}};
   return figures;
 }
 
