@@ -15,6 +15,7 @@
 
 #include "app/paper_findings.hpp"
 #include "app/paper_plot.hpp"
+#include "paper_report_rows.hpp"
 #include "process_runner.hpp"
 
 namespace ff {
@@ -49,28 +50,8 @@ class PaperQuick : public ::testing::Test {
   }
   static fs::path out() { return dir_->path() / "out"; }
 
-  // The cells of the report.md table row whose first cell is `first` (empty when absent).
-  static std::vector<std::string> row(const std::string& first) {
-    const std::string start = "| " + first + " |";
-    const std::size_t at = md_->find("\n" + start);
-    if (at == std::string::npos) return {};
-    const std::string line = md_->substr(at + 1, md_->find('\n', at + 1) - at - 1);
-    std::vector<std::string> cells;
-    std::size_t k = 1;
-    while (k < line.size()) {
-      std::size_t end = line.find(" |", k + 1);
-      while (end != std::string::npos && line[end - 1] == '\\') end = line.find(" |", end + 1);  // escaped \|
-      if (end == std::string::npos) break;
-      cells.push_back(line.substr(k + 1, end - k - 1));
-      k = end + 2;
-    }
-    return cells;
-  }
-  // "this tool" column (third) of a comparison row as a number (NaN when absent).
-  static double ours(const std::string& quantity) {
-    const auto cells = row(quantity);
-    return cells.size() >= 3 ? std::strtod(cells[2].c_str(), nullptr) : std::nan("");
-  }
+  static std::vector<std::string> row(const std::string& first) { return test::report_row(*md_, first); }
+  static double ours(const std::string& quantity) { return test::report_value(*md_, quantity); }
 
   static test::TempDir* dir_;
   static test::ProcessResult* result_;
