@@ -44,9 +44,9 @@ struct Range {
     lo = std::min(lo, v);
     hi = std::max(hi, v);
   }
-  void pad(bool log_scale) {
+  // Empty: [0, 1]; a single value: +-5 %; else 4 % of the range on each side.
+  void pad() {
     if (!(lo <= hi)) lo = 0.0, hi = 1.0;
-    if (log_scale) return;
     if (hi - lo <= 0.0) {
       const double d = std::abs(lo) > 0.0 ? 0.05 * std::abs(lo) : 1.0;
       lo -= d, hi += d;
@@ -95,10 +95,10 @@ void draw_panel(const PlotSpec& p, int first_color) {
     for (double y : s.y) yr.add(p.log_y ? log_or_nan(y) : y);
   }
   if (p.x_min < p.x_max) xr.lo = p.x_min, xr.hi = p.x_max;
-  else xr.pad(false);
+  else xr.pad();
   if (p.y_min < p.y_max) yr.lo = p.log_y ? std::log10(p.y_min) : p.y_min, yr.hi = p.log_y ? std::log10(p.y_max) : p.y_max;
   else {
-    yr.pad(false);
+    yr.pad();
     yr.hi += p.legend_headroom * (yr.hi - yr.lo);
   }
 
