@@ -273,7 +273,8 @@ std::vector<Figure> paper_figures(const std::vector<ExperimentResult>& results) 
                                         span, static_cast<double>(one.curves.size()))));
   figures.push_back(orbit_figure("fig11_curves_full_xz", "36x36 + Sun + Moon, two thrusters (xz)", full, true,
                                  format(("Fig. 11. Potential up to J36 + Sun + Moon, xz-motion (along-track, cross-track "
-                                         "with respect to satellite 1's osculating plane), two thrusters." + every)
+                                         "with respect to satellite 1's osculating plane; the cross-track axis is stretched), two thrusters." +
+                                         every)
                                             .c_str(),
                                         span, static_cast<double>(full.curves.size()))));
 

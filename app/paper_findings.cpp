@@ -33,6 +33,7 @@ double variation(const std::vector<double>& v) {
 
 // Tolerance of a row shown for contrast only: no bound, always "pass".
 constexpr double kNoBound = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double mean_of(const std::vector<double>& v) {
   return v.empty() ? std::numeric_limits<double>::quiet_NaN()
@@ -147,6 +148,16 @@ std::vector<Comparison> paper_comparisons(const std::vector<ExperimentResult>& r
                          std::sqrt(2.0), pone.theta_amplitude_rad / pfull.theta_amplitude_rad, 0.10, true,
                          "amplitudes of the orbit-averaged theta; they carry a slow modulation, so twice the period's",
                          basis_of(one)));
+
+  // Fig. 11: the motion out of satellite 1's osculating plane against the along-track motion.
+  double max_z = 0.0, max_y = 0.0;
+  for (const RelativeCurve& c : full.curves)
+    for (std::size_t j = 0; j < c.z_km.size(); ++j)
+      max_z = std::max(max_z, std::abs(static_cast<double>(c.z_km[j]))),
+      max_y = std::max(max_y, std::abs(static_cast<double>(c.y_km[j])));
+  rows.push_back(compare("pair: max |cross-track| / max |along-track| on the Fig. 8-11 curves",
+                         "xz-motion very small compared with xy (Fig. 11)", 0.0, max_y > 0.0 ? max_z / max_y : kNaN,
+                         0.05, false, "\"very small\": under 5 %", basis_of(full)));
 
   const double etilde_var = variation(full.etilde);
   const double e1_var = variation(full.e1);

@@ -163,6 +163,9 @@ TEST_F(PaperQuick, QuickRunsReproduceThePapersNumbers) {
   const double etilde_var = ours("etilde (max - min)/mean, 36x36 + Sun + Moon");
   EXPECT_TRUE(paper::within(etilde_var, 0.0, 0.05, false)) << etilde_var;
   EXPECT_GT(ours("e_1 (max - min)/mean, same run"), 10.0 * etilde_var);
+  // Fig. 11: the xz-motion "very small compared with the xy-motion": under 5 %.
+  EXPECT_TRUE(paper::within(ours("pair: max \\|cross-track\\| / max \\|along-track\\| on the Fig. 8-11 curves"), 0.0,
+                            0.05, false));
   // The triangle keeps its size (10 %) and stays flat (the paper: out-of-plane motion <= 1 %).
   EXPECT_TRUE(paper::within(ours("triangle: mean pair distance, end / start"), 1.0, 0.10, true));
   EXPECT_TRUE(paper::within(ours("triangle: max \\|z\\| / max in-plane distance from the barycentre"), 0.0, 0.01, false));

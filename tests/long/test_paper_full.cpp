@@ -42,6 +42,9 @@ TEST(PaperFull, ReproducesThePapersNumbersOverTwoPointSixYears) {
   // 1e-6 g holds the pair for 2.6 years: |theta| <= 0.1 rad.
   EXPECT_TRUE(paper::within(ours("max \\|theta\\| (rad), eps = 1e-6 g over the run, 36x36 + Sun + Moon"), 0.0, 0.1,
                             false));
+  // Fig. 11: the xz-motion "very small compared with the xy-motion": under 5 %.
+  EXPECT_TRUE(paper::within(ours("pair: max \\|cross-track\\| / max \\|along-track\\| on the Fig. 8-11 curves"), 0.0,
+                            0.05, false));
   // The triangle keeps its size within 10 %.
   EXPECT_TRUE(paper::within(ours("triangle: mean pair distance, end / start"), 1.0, 0.10, true));
   // Out of plane: the paper says <= 1 %; this tool measured 2.0 % over 2.6 years (J2; docs/PAPER.md,
