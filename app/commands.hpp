@@ -15,5 +15,6 @@ void add_run_command(CLI::App& root, int& exit_code);
 void add_theory_command(CLI::App& root, int& exit_code);
 void add_render_command(CLI::App& root, int& exit_code);
 void add_bench_command(CLI::App& root, int& exit_code);
+void add_replay_command(CLI::App& root, int& exit_code);
 
 }  // namespace ff

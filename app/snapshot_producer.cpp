@@ -1,6 +1,7 @@
 #include "app/snapshot_producer.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -14,6 +15,28 @@ SnapshotProducer::SnapshotProducer(const SimulationSetup& setup, double frame_tu
                                    std::size_t capacity, const std::vector<ScheduledChange>& schedule)
     : setup_(setup), sim_(setup), frame_tu_(frame_tu), per_frame_(std::max<long long>(per_frame, 1)), frames_(frames),
       capacity_(std::max<std::size_t>(capacity, 1)) {
+  for (const ScheduledChange& s : schedule) this->schedule(s.index, s.change);
+  thread_ = std::thread([this] { produce(); });
+}
+
+namespace {
+
+const std::vector<double>& checked_times(const std::vector<double>& t) {
+  if (t.empty()) throw std::invalid_argument("snapshot producer: no frame times");
+  for (std::size_t q = 0; q < t.size(); ++q)
+    if (!std::isfinite(t[q]) || t[q] < 0.0 || (q > 0 && t[q] < t[q - 1]))
+      throw std::invalid_argument("snapshot producer: frame times must be finite, >= 0 and non-decreasing (frame " +
+                                  std::to_string(q) + ")");
+  return t;
+}
+
+}  // namespace
+
+SnapshotProducer::SnapshotProducer(const SimulationSetup& setup, std::vector<double> frame_times_tu, long long per_frame,
+                                   std::size_t capacity, const std::vector<ScheduledChange>& schedule, bool gated)
+    : setup_(setup), sim_(setup), frame_tu_(0.0), frame_times_tu_(checked_times(frame_times_tu)),
+      per_frame_(std::max<long long>(per_frame, 1)), frames_(static_cast<long long>(frame_times_tu_.size())),
+      gated_(gated), capacity_(std::max<std::size_t>(capacity, 1)) {
   for (const ScheduledChange& s : schedule) this->schedule(s.index, s.change);
   thread_ = std::thread([this] { produce(); });
 }
@@ -63,15 +86,16 @@ void SnapshotProducer::run_lattice() {
   // same models as the forces (uniform rotation from the epoch angle, ERFA's Sun).
   const EarthRotation earth(setup_.gravity.epoch, true);
   const ChebyshevEphemeris sun(Body::sun, setup_.gravity.epoch);
-  const double sub_tu = frame_tu_ / static_cast<double>(per_frame_);
   const long long last = (frames_ - 1) * per_frame_;
   for (long long k = 0; k <= last; ++k) {
-    const long long q = k / per_frame_, i = k % per_frame_;
-    const double t = static_cast<double>(q) * frame_tu_ + static_cast<double>(i) * sub_tu;
-    const RunStatus status = sim_.advance_to(t);
+    const RunStatus status = sim_.advance_to(lattice_time(k));
     std::vector<ParameterChange> changes;
     {
-      std::lock_guard lock(mutex_);
+      std::unique_lock lock(mutex_);
+      if (gated_ && k % per_frame_ == 0) {
+        const long long q = k / per_frame_;
+        changed_.wait(lock, [&] { return stop_ || opened_ >= q; });
+      }
       if (stop_) return;
       passed_ = k + 1;  // from here on, changes go to later indices
       const auto [first, end] = scheduled_.equal_range(k);
@@ -95,6 +119,26 @@ void SnapshotProducer::run_lattice() {
     lock.unlock();
     changed_.notify_all();
   }
+}
+
+double SnapshotProducer::lattice_time(long long k) const {
+  const long long q = k / per_frame_, i = k % per_frame_;
+  if (frame_times_tu_.empty()) {
+    const double sub_tu = frame_tu_ / static_cast<double>(per_frame_);
+    return static_cast<double>(q) * frame_tu_ + static_cast<double>(i) * sub_tu;
+  }
+  const double t0 = frame_times_tu_[static_cast<std::size_t>(q)];
+  if (i == 0) return t0;
+  const double t1 = frame_times_tu_[static_cast<std::size_t>(q + 1)];
+  return t0 + static_cast<double>(i) * ((t1 - t0) / static_cast<double>(per_frame_));
+}
+
+void SnapshotProducer::open_frame(long long q) {
+  {
+    std::lock_guard lock(mutex_);
+    opened_ = std::max(opened_, q);
+  }
+  changed_.notify_all();
 }
 
 std::optional<Snapshot> SnapshotProducer::next() {

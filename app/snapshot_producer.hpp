@@ -39,6 +39,14 @@ class SnapshotProducer {
   // script's), checked like schedule() before the thread starts, so index 0 can be targeted.
   SnapshotProducer(const SimulationSetup& setup, double frame_tu, long long per_frame, long long frames,
                    std::size_t capacity = 256, const std::vector<ScheduledChange>& schedule = {});
+  // Frames at the given times instead (a replay's time-scale changes and pauses), non-decreasing
+  // and finite, at least one (else std::invalid_argument): frame q at frame_times_tu[q], its
+  // per_frame snapshots evenly between frame_times_tu[q] and frame_times_tu[q + 1] (all at the
+  // same time while paused). `gated`: the simulation thread waits at each frame's index until
+  // open_frame() has released that frame, so changes for frame q + 1 can be scheduled while frame q
+  // is drawn (a replay's overlay input), whatever the thread timing.
+  SnapshotProducer(const SimulationSetup& setup, std::vector<double> frame_times_tu, long long per_frame,
+                   std::size_t capacity, const std::vector<ScheduledChange>& schedule, bool gated);
   ~SnapshotProducer();  // stops and joins the thread
   SnapshotProducer(const SnapshotProducer&) = delete;
   SnapshotProducer& operator=(const SnapshotProducer&) = delete;
@@ -63,6 +71,9 @@ class SnapshotProducer {
   long long submit_asap(ParameterChange change);
   // The lattice index of frame q (its first snapshot).
   long long frame_index(long long q) const { return q * per_frame_; }
+  // Gated producers: every change for frames up to q has been scheduled; the simulation thread may
+  // apply frame q's changes and go on to frame q + 1's index. Ungated ones ignore it.
+  void open_frame(long long q);
 
  private:
   void produce();
@@ -72,8 +83,13 @@ class SnapshotProducer {
 
   SimulationSetup setup_;
   Simulation sim_;
+  double lattice_time(long long k) const;
+
   double frame_tu_;
+  std::vector<double> frame_times_tu_;  // empty: frame q at q * frame_tu_
   long long per_frame_, frames_;
+  bool gated_ = false;
+  long long opened_ = -1;  // gated: the last frame released by open_frame
   std::size_t capacity_;
   mutable std::mutex mutex_;
   std::condition_variable changed_;

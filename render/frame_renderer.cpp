@@ -71,6 +71,11 @@ struct FrameRenderer::Impl {
         hill(settings.hill_centre, settings.trail_length_tu) {
     if (earth_texture.procedural()) warnings.push_back(earth_texture.warning());
     if (!text.warning().empty()) warnings.push_back(text.warning());
+    place_view_and_panel();
+  }
+
+  // The 3D view's and the Hill panel's rectangles for the layout in force.
+  void place_view_and_panel() {
     const int w = settings.width_px, h = settings.height_px;
     if (settings.hill_layout == HillLayout::split) {
       view = {0, 0, w / 2, h};
@@ -257,6 +262,25 @@ void FrameRenderer::push(const Snapshot& snapshot) {
   m.hill.push(snapshot);
   m.hill.layout(m.panel, m.style, m.text.line_height_px() + m.style.pad_px);
   m.update_camera();
+}
+
+void FrameRenderer::set_view(const RenderSettings& settings) {
+  Impl& m = *impl_;
+  if (settings.width_px != m.settings.width_px || settings.height_px != m.settings.height_px ||
+      settings.msaa_samples != m.settings.msaa_samples || settings.camera_fov_y_deg != m.settings.camera_fov_y_deg)
+    throw std::invalid_argument("render settings: set_view cannot change the frame size, MSAA or field of view");
+  check_settings(settings);
+  const bool new_panel = settings.hill_centre != m.settings.hill_centre || settings.trail_length_tu != m.settings.trail_length_tu;
+  const bool new_trails = settings.trail_length_tu != m.settings.trail_length_tu;
+  m.settings = settings;
+  m.place_view_and_panel();
+  if (new_panel) m.hill = HillPanel(settings.hill_centre, settings.trail_length_tu);
+  if (new_trails) m.trails_3d.clear();
+  if (m.has_snapshot) {
+    if (new_panel) m.hill.push(m.current);
+    m.hill.layout(m.panel, m.style, m.text.line_height_px() + m.style.pad_px);
+    m.update_camera();
+  }
 }
 
 void FrameRenderer::draw() {

@@ -44,6 +44,12 @@ class FrameRenderer {
   // v.size() == r.size() and, for the satellite-1 Hill centre, pairs.size() == r.size() - 1
   // (else std::invalid_argument). A snapshot earlier than the previous one restarts the trails.
   void push(const Snapshot& snapshot);
+  // Changes what the frame shows from the next draw() on: camera target, azimuth, elevation and
+  // zoom, the Hill panel's layout and centre, the trail length. The frame size, MSAA samples and
+  // field of view cannot change (std::invalid_argument), nor can settings check_settings rejects.
+  // A new Hill centre (or trail length) restarts the Hill panel's trails from the current
+  // snapshot; the 3D trails are kept unless the trail length changes.
+  void set_view(const RenderSettings& settings);
   // Renders the current snapshot. Throws std::logic_error before the first push().
   void draw();
   // The frame as RGBA8, rows top to bottom, width() * height() * 4 bytes (alpha is 255).

@@ -4,6 +4,7 @@
 #include <stb/stb_truetype.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -170,7 +171,25 @@ struct Overlay::Impl {
                                margin_px, width_px};
     rects.clear();
     status_window(snapshot, history, controls, symbols, layout, rects);
+    if (!chapter.empty()) chapter_caption(layout);
     return parameter_window(controls, symbols, layout, rects);
+  }
+
+  // The chapter's caption, centred at the top between the frame's edge and the status window.
+  void chapter_caption(const OverlayLayout& layout) {
+    const float free_width_px = layout.frame_width_px - layout.panel_width_px - 3.0f * layout.margin_px;
+    ImGui::SetNextWindowPos(ImVec2(layout.margin_px + 0.5f * free_width_px, layout.margin_px), ImGuiCond_Always, ImVec2(0.5f, 0));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(free_width_px, FLT_MAX));
+    constexpr ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings |
+                                       ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing |
+                                       ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoInputs;
+    ImGui::Begin("Chapter", nullptr, flags);
+    ImGui::PushTextWrapPos(free_width_px - 2.0f * ImGui::GetStyle().WindowPadding.x);
+    ImGui::TextUnformatted(chapter.c_str());
+    ImGui::PopTextWrapPos();
+    const ImVec2 p = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    rects.record("Chapter", {p.x, p.y, p.x + size.x, p.y + size.y, p.x, p.x + size.x});
+    ImGui::End();
   }
 
   GlContext& context;
@@ -187,6 +206,7 @@ struct Overlay::Impl {
   OverlayControls controls;
   std::optional<Snapshot> current;
   std::optional<ParametersInForce> shown;  // what the controls were last set from
+  std::string chapter;                     // the caption shown; empty: none
   bool first_frame = true;
 };
 
@@ -243,6 +263,13 @@ std::optional<ParameterChange> Overlay::draw(unsigned framebuffer) {
 std::optional<WidgetRect> Overlay::widget_rect(std::string_view path) const { return impl_->rects.find(path); }
 std::vector<std::string> Overlay::widget_paths() const { return impl_->rects.paths(); }
 double Overlay::time_scale() const { return impl_->controls.time_scale; }
+void Overlay::set_time_scale(double seconds_per_second) {
+  if (!(seconds_per_second > 0.0) || !std::isfinite(seconds_per_second))
+    throw std::invalid_argument("overlay: the time-scale must be positive and finite");
+  impl_->controls.time_scale = seconds_per_second;
+}
+void Overlay::set_chapter(std::string caption) { impl_->chapter = std::move(caption); }
+const std::string& Overlay::chapter() const { return impl_->chapter; }
 float Overlay::font_px() const { return impl_->font_px; }
 const std::vector<std::string>& Overlay::warnings() const { return impl_->warnings; }
 

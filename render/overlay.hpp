@@ -10,6 +10,7 @@
 //     other laws are listed read-only. Then a collapsing header "Thrusters" with a checkbox
 //     "Satellite k" per satellite, "Gravity" (point / J2 / harmonics, the last only when the
 //     set-up has a field file) and "Time-scale" (log scale over 1..1e8).
+//   - Chapter (top centre, only when set_chapter gave one): a replay's chapter caption.
 // Text is DejaVu Sans at 15 px per 720 frame lines (at least 10 px); a missing or unreadable font
 // falls back to ImGui's built-in font with a warning.
 //
@@ -96,6 +97,13 @@ class Overlay {
   // The "Time-scale" control (simulated seconds per second). Display only in `render`, whose
   // frames advance by --time-per-frame.
   double time_scale() const;
+  // Sets the "Time-scale" control (> 0 and finite, else std::invalid_argument), as a replay's
+  // `set time-scale` does; the slider shows it from the next draw().
+  void set_time_scale(double seconds_per_second);
+  // A caption shown centred at the top of the frame (window "Chapter") from the next draw() on;
+  // empty hides it. Long captions wrap.
+  void set_chapter(std::string caption);
+  const std::string& chapter() const;
   float font_px() const;
   // Why a fallback is in use (the font); empty when all assets loaded.
   const std::vector<std::string>& warnings() const;
