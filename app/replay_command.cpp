@@ -73,7 +73,7 @@ void add_replay_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--record", o->record, "write the normalized timeline of what was applied (a replay file)");
   cmd->add_flag("--hash", o->hash, "print the simulation and image hash of every frame on stdout");
   cmd->add_option("--size", o->size, "WIDTHxHEIGHT instead of the header's size");
-  cmd->add_option("--frames", o->frames, "number of frames instead of the header's")->check(CLI::PositiveNumber);
+  cmd->add_option("--frames", o->frames, "render only the first N frames (the whole replay is still checked)")->check(CLI::PositiveNumber);
   cmd->add_option("--gl", o->run.gl, "osmesa | egl | automatic")->capture_default_str()->check(CLI::IsMember({"osmesa", "egl", "automatic"}));
   cmd->add_option("--crf", o->run.crf, "H.264 quality, 0..51")->capture_default_str();
   cmd->add_option("--preset", o->run.preset, "x264 preset")->capture_default_str();

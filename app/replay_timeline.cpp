@@ -47,7 +47,8 @@ class FrameClock {
   }
 
   // The first frame q >= from whose time is >= t_tu, with the changes made so far (later
-  // statements sit at that frame or after it, so they cannot move it); nullopt when none.
+  // statements sit at the current frame or after it, so they cannot move an answer at or after
+  // the current frame; an answer before it is an error of the caller's); nullopt when none.
   std::optional<long long> first_frame_at(double t_tu, long long from) {
     compute();
     for (long long q = from; q < frames_; ++q)
@@ -135,7 +136,6 @@ ReplayTimeline resolve_replay(ReplayScript script, const std::filesystem::path& 
     h.scenario_at->fail(e.what());
   }
   if (size_override) std::tie(h.width_px, h.height_px) = *size_override;
-  if (frames_override) h.frames = *frames_override;
   tl.frames = h.frames.value_or(10LL * h.fps);
   if (tl.frames < 1 || tl.frames > 10'000'000) throw ReplayError(script.file.string(), 0, 0, "the replay needs 1 to 1e7 frames");
   tl.initial_time_per_frame_tu = h.time_per_frame_tu.value_or(tl.scenario.run.duration_tu / static_cast<double>(tl.frames));
@@ -160,7 +160,7 @@ ReplayTimeline resolve_replay(ReplayScript script, const std::filesystem::path& 
       if (s.stamp->frame) {
         q = *s.stamp->frame;
       } else {
-        const auto found = clock.first_frame_at(s.stamp->t_tu, frame);
+        const auto found = clock.first_frame_at(s.stamp->t_tu, 0);
         if (!found)
           s.stamp->at.fail("@t " + shortest_number(s.stamp->t_tu) + " tu is never reached: the last frame is at " +
                            shortest_number(clock.times().back()) + " tu (frame " + std::to_string(tl.frames - 1) + ")");
@@ -221,6 +221,13 @@ ReplayTimeline resolve_replay(ReplayScript script, const std::filesystem::path& 
   clock.compute();
   tl.frame_times_tu = clock.times();
   tl.time_scale = clock.scales();
+  if (frames_override && *frames_override < tl.frames) {
+    // A preview of the first frames: the whole timeline was checked, what lies beyond is dropped.
+    tl.frames = *frames_override;
+    tl.frame_times_tu.resize(static_cast<std::size_t>(tl.frames));
+    tl.time_scale.resize(static_cast<std::size_t>(tl.frames));
+    tl.at.erase(tl.at.lower_bound(tl.frames), tl.at.end());
+  }
   tl.script = std::move(script);
   return tl;
 }

@@ -36,7 +36,8 @@ struct ReplayTimeline {
 };
 
 // Reads the scenario (ScenarioError on a bad one) and resolves the script.
-// size_override / frames_override (from the command line) replace the header's when set.
+// size_override replaces the header's size; frames_override (>= 1) keeps only the first frames of
+// the timeline (checked in full first; a larger value changes nothing).
 ReplayTimeline resolve_replay(ReplayScript script, const std::filesystem::path& asset_dir,
                               std::optional<std::pair<int, int>> size_override = std::nullopt,
                               std::optional<long long> frames_override = std::nullopt);
