@@ -344,6 +344,7 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
         if (s.kind != Kind::click && s.kind != Kind::drag) continue;
         const auto rect = overlay->widget_rect(s.text);
         if (!rect) s.at.fail("no widget \"" + s.text + "\" on screen in frame " + std::to_string(q - 1) + "; widgets: " + widget_list(*overlay));
+        result.targets.push_back({q, s.text, *rect});
         if (s.kind == Kind::click) {
           feed(render::InputEvent::move(std::floor(rect->centre_x()), std::floor(rect->centre_y())));
           feed(render::InputEvent::press(render::MouseButton::left));

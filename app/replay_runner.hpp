@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "app/replay_timeline.hpp"
+#include "render/widget_rects.hpp"
 
 namespace ff {
 
@@ -49,6 +50,13 @@ struct ReplayResult {
   RunStatus status = RunStatus::ok;
   std::string recording;  // the recording's text (scenario relative to the record file's folder)
   std::vector<std::string> overlay_applied;  // "frame N: applied NAME VALUE", the overlay's changes
+  // Where each click and drag went: its frame, widget path and the widget's place then.
+  struct Target {
+    long long frame;
+    std::string widget;
+    render::WidgetRect rect;
+  };
+  std::vector<Target> targets;
   std::vector<std::string> warnings;
 };
 
