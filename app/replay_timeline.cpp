@@ -1,5 +1,6 @@
 #include "app/replay_timeline.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "app/replay_parameters.hpp"
@@ -71,6 +72,15 @@ class FrameClock {
   std::vector<double> times_, scales_;
 };
 
+// The overlay's widget paths for a formation of `satellites` (render/overlay.hpp names them; a
+// path listed here can still be off screen, e.g. inside a closed header, which the run reports).
+std::vector<std::string> overlay_widget_paths(std::size_t satellites) {
+  std::vector<std::string> paths = {"Status", "Parameters", "Chapter", "Epsilon", "Power n", "Thrusters"};
+  for (std::size_t k = 1; k <= satellites; ++k) paths.push_back("Thrusters/Satellite " + std::to_string(k));
+  for (const char* p : {"Gravity", "Gravity/point", "Gravity/J2", "Gravity/harmonics", "Time-scale"}) paths.emplace_back(p);
+  return paths;
+}
+
 // What the scenario admits, checked per statement.
 void check_against_scenario(const ReplayStatement& s, const SimulationSetup& setup, bool overlay) {
   if (s.kind == Kind::input || s.kind == Kind::click || s.kind == Kind::drag) {
@@ -79,6 +89,14 @@ void check_against_scenario(const ReplayStatement& s, const SimulationSetup& set
   if (s.kind == Kind::click || s.kind == Kind::drag) {
     if (s.stamp == std::nullopt || (s.stamp->frame && *s.stamp->frame == 0))
       s.at.fail("the overlay's widgets are placed in frame 0; target them from frame 1 on");
+  }
+  if (s.kind == Kind::click || s.kind == Kind::drag) {
+    const std::vector<std::string> widgets = overlay_widget_paths(setup.initial.size());
+    if (std::find(widgets.begin(), widgets.end(), s.text) == widgets.end()) {
+      std::string list;
+      for (const std::string& w : widgets) list += (list.empty() ? "\"" : ", \"") + w + "\"";
+      s.at.fail("unknown widget \"" + s.text + "\"; the overlay's widgets: " + list);
+    }
   }
   if (s.kind != Kind::set && s.kind != Kind::ramp && s.kind != Kind::applied) return;
   const ReplayParameter p = *find_replay_parameter(s.name);
