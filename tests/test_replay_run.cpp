@@ -101,6 +101,22 @@ TEST_F(ReplayRun, SameReplayTwiceAndAtTwoSizesGivesTheSameSimulation) {
   EXPECT_EQ(big.overlay_applied, std::vector<std::string>{"frame 3: applied thruster.2 off"});
 }
 
+// The reference loop (draw and encode on one thread) and the overlapped pipeline: other thread
+// timings, the same hashes, overlay input included.
+TEST_F(ReplayRun, SequentialAndOverlappedGiveTheSameHashes) {
+  const ReplayTimeline tl = timeline_of(tandem_header(10) + "@frame 1\ndrag \"Epsilon\" 0.5 0.3 over 3 frames\n");
+  ReplayRunOptions o;
+  o.quiet = true;
+  o.gl = "osmesa";
+  o.out = dir_ / "overlapped";
+  const ReplayResult overlapped = run_replay(tl, o);
+  o.out = dir_ / "sequential";
+  o.sequential = true;
+  const ReplayResult sequential = run_replay(tl, o);
+  EXPECT_EQ(hash_lines(overlapped), hash_lines(sequential));
+  EXPECT_EQ(overlapped.overlay_applied.size(), 1u);
+}
+
 TEST_F(ReplayRun, OverlayOffAndOnGiveTheSameSimulation) {
   const std::string body = "@frame 2\nset thruster.2 off\n@frame 4\npause\nchapter \"paused\"\n@frame 6\nresume\n";
   const ReplayResult on = run(tandem_header(9, "320x180", true) + body, "on");
