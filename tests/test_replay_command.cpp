@@ -73,9 +73,11 @@ TEST_F(ReplayCommand, HashLinesAndNoOverwriteWithoutForce) {
 TEST_F(ReplayCommand, VideoWithSnapshotsBesideItAndARecording) {
   const std::string text = tandem_header(6) + "@frame 2\nsnapshot \"two\"\nset thruster.2 off\n";
   const ProcessResult r = replay(text, "--out '" + (dir_ / "video" / "run.mp4").string() + "' --record '" +
-                                           (dir_ / "run.replay").string() + "'");
+                                           (dir_ / "run.replay").string() + "' --frames-dir '" + (dir_ / "frames").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_GT(std::filesystem::file_size(dir_ / "video" / "run.mp4"), 0u);
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "frames" / "frame_000005.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "frames" / "frame_000006.png"));
   EXPECT_TRUE(std::filesystem::exists(dir_ / "video" / "two.png"));
   const std::string recording = read_text(dir_ / "run.replay");
   EXPECT_NE(recording.find("@frame 2\nsnapshot \"two\"\nset thruster.2 off\napplied thruster.2 off\n"), std::string::npos) << recording;
