@@ -16,3 +16,9 @@ add_executable(formflight main.cpp)
 # The binary sits at the top of the build tree: ./build/formflight.
 set_target_properties(formflight PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(formflight PRIVATE formflight_app_core)
+
+# Live mode (app/live_*): cpp-httplib (Debian builds it as a shared library with OpenSSL, zlib and
+# brotli; its Cflags carry the matching CPPHTTPLIB_* macros), libjpeg-turbo for the stream, GLFW
+# for --window.
+pkg_check_modules(FORMFLIGHT_LIVE REQUIRED IMPORTED_TARGET cpp-httplib libturbojpeg glfw3)
+target_link_libraries(formflight_app_core PUBLIC PkgConfig::FORMFLIGHT_LIVE)

@@ -15,5 +15,8 @@ void add_run_command(CLI::App& root, int& exit_code);
 void add_theory_command(CLI::App& root, int& exit_code);
 void add_render_command(CLI::App& root, int& exit_code);
 void add_bench_command(CLI::App& root, int& exit_code);
+void add_live_command(CLI::App& root, int& exit_code);
+// `formflight bench live` (app/live_bench.cpp), added to the `bench` subcommand.
+void add_live_bench_command(CLI::App& bench, int& exit_code);
 
 }  // namespace ff

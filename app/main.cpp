@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   ff::add_theory_command(root, exit_code);
   ff::add_render_command(root, exit_code);
   ff::add_bench_command(root, exit_code);
+  ff::add_live_command(root, exit_code);
+  ff::add_live_bench_command(*root.get_subcommand("bench"), exit_code);
   try {
     root.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
