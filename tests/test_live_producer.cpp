@@ -1,0 +1,144 @@
+// The live simulation thread (app/live_producer.hpp) and the recording (app/live_recorder.hpp):
+// its lattice is SnapshotProducer's, a change lands at a frame boundary that SnapshotProducer can
+// reproduce bit for bit, a time-scale change sets the step from its frame on, and the recording
+// names those frames.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "app/live_producer.hpp"
+#include "app/live_recorder.hpp"
+#include "app/render_pipeline.hpp"
+#include "app/scenario.hpp"
+#include "app/scenario_setup.hpp"
+#include "app/snapshot_producer.hpp"
+#include "app/state_hash.hpp"
+#include "sim/units.hpp"
+
+namespace ff {
+namespace {
+
+constexpr double kFps = 30.0;
+// One tu per frame: a few force evaluations per frame, so the test takes milliseconds.
+const double kTimeScale = kFps * units::time_unit_s;
+
+SimulationSetup tandem() {
+  const auto dir = std::filesystem::path(FORMFLIGHT_ASSET_DIR);
+  return simulation_setup(load_scenario(dir / "scenarios" / "tandem.toml", dir));
+}
+
+ParameterChange epsilon_change(double epsilon) {
+  ParameterChange c;
+  c.thrust_terms = std::vector<PowerTerm>{{1.0, epsilon}};
+  return c;
+}
+
+// Frame hashes of the existing (fixed-lattice) producer, with optional changes at frame indices.
+std::vector<std::uint64_t> reference_hashes(const SimulationSetup& setup, long long frames,
+                                            const std::vector<std::pair<long long, ParameterChange>>& at_frame) {
+  const double frame_tu = LiveProducer::frame_tu(kTimeScale, kFps);
+  const long long sub = trail_snapshots_per_frame(setup.initial, frame_tu);
+  std::vector<ScheduledChange> schedule;
+  for (const auto& [q, c] : at_frame) schedule.push_back({q * sub, c});
+  SnapshotProducer p(setup, frame_tu, sub, frames, 256, schedule);
+  std::vector<std::uint64_t> hashes;
+  for (long long k = 0; auto s = p.next(); ++k)
+    if (k % sub == 0) hashes.push_back(state_hash(*s));
+  return hashes;
+}
+
+std::vector<LiveFrameSnapshots> live_frames(LiveProducer& p, long long frames) {
+  std::vector<LiveFrameSnapshots> out;
+  for (long long q = 0; q < frames; ++q) out.push_back(*p.next());
+  return out;
+}
+
+bool same_hashes(const std::vector<LiveFrameSnapshots>& live, const std::vector<std::uint64_t>& reference) {
+  if (live.size() != reference.size()) return false;
+  for (std::size_t q = 0; q < live.size(); ++q)
+    if (state_hash(live[q].snapshot) != reference[q]) return false;
+  return true;
+}
+
+TEST(LiveProducer, UnchangedRunIsSnapshotProducersLattice) {
+  const SimulationSetup setup = tandem();
+  LiveProducer p(setup, kFps, kTimeScale);
+  const auto live = live_frames(p, 12);
+  EXPECT_TRUE(same_hashes(live, reference_hashes(setup, 12, {})));
+  const long long sub = trail_snapshots_per_frame(setup.initial, LiveProducer::frame_tu(kTimeScale, kFps));
+  EXPECT_TRUE(live[0].trail.empty());
+  EXPECT_EQ(static_cast<long long>(live[1].trail.size()), sub - 1);
+}
+
+TEST(LiveProducer, ChangeLandsOnAFrameBoundaryThatReplaysBitForBit) {
+  const SimulationSetup setup = tandem();
+  LiveProducer p(setup, kFps, kTimeScale);
+  // The thread is at most capacity + 1 frames in before anything is consumed, so frame 5 is free.
+  const long long m = p.submit(5, {epsilon_change(3e-6), std::nullopt});
+  EXPECT_EQ(m, 5);
+  const auto live = live_frames(p, 12);
+  EXPECT_EQ(live[4].snapshot.thrust_terms[0].coefficient, 1e-6);
+  EXPECT_EQ(live[5].snapshot.thrust_terms[0].coefficient, 3e-6);  // frame m carries the change
+  EXPECT_TRUE(same_hashes(live, reference_hashes(setup, 12, {{5, epsilon_change(3e-6)}})));
+  // A change asked for a frame already begun goes to the first one not begun.
+  EXPECT_GT(p.submit(0, {epsilon_change(2e-6), std::nullopt}), 11);
+}
+
+// The check is live: the reference with the change one frame off differs.
+TEST(LiveProducer, BoundaryCheckRejectsTheWrongFrame) {
+  const SimulationSetup setup = tandem();
+  LiveProducer p(setup, kFps, kTimeScale);
+  p.submit(5, {epsilon_change(3e-6), std::nullopt});
+  const auto live = live_frames(p, 12);
+  EXPECT_FALSE(same_hashes(live, reference_hashes(setup, 12, {{6, epsilon_change(3e-6)}})));
+}
+
+TEST(LiveProducer, TimeScaleSetsTheStepFromItsFrameOn) {
+  const SimulationSetup setup = tandem();
+  LiveProducer p(setup, kFps, kTimeScale);
+  EXPECT_EQ(p.submit(4, {std::nullopt, 2.0 * kTimeScale}), 4);
+  const auto live = live_frames(p, 8);
+  const double dt = LiveProducer::frame_tu(kTimeScale, kFps), dt2 = LiveProducer::frame_tu(2.0 * kTimeScale, kFps);
+  EXPECT_EQ(live[4].snapshot.t_tu, 4.0 * dt);
+  EXPECT_EQ(live[4].snapshot.time_scale, 2.0 * kTimeScale);
+  EXPECT_EQ(live[3].snapshot.time_scale, kTimeScale);
+  // t_q = t_4 + (q - 4) dt2, exactly as computed in double.
+  for (long long q = 5; q < 8; ++q) EXPECT_EQ(live[q].snapshot.t_tu, 4.0 * dt + static_cast<double>(q - 4) * dt2);
+}
+
+TEST(LiveProducer, RejectsBadChangesBeforeScheduling) {
+  const SimulationSetup setup = tandem();
+  LiveProducer p(setup, kFps, kTimeScale);
+  ParameterChange bad;
+  bad.thrusters.push_back({7, false});  // tandem has two satellites
+  EXPECT_THROW(p.submit(1, {bad, std::nullopt}), std::invalid_argument);
+  EXPECT_THROW(p.submit(1, {std::nullopt, 0.0}), std::invalid_argument);
+  EXPECT_THROW(LiveProducer(setup, 0.0, kTimeScale), std::invalid_argument);
+}
+
+TEST(LiveRecorder, WritesTheHeaderAndFramesInOrder) {
+  const auto dir = std::filesystem::temp_directory_path();
+  LiveRecorder r(dir / "session.replay", {dir / "scenarios" / "tandem.toml", 640, 360, 30.0, 1.5});
+  r.input(3, render::InputEvent::move(100, 200));
+  r.input(3, render::InputEvent::press(render::MouseButton::left));
+  ParameterChange c = epsilon_change(3.338e-05);
+  c.thrusters.push_back({1, false});
+  c.gravity = GravityKind::point;
+  r.applied(5, {c, 86400.0});  // reported before frame 4's input: written after it
+  r.input(4, render::InputEvent::release(render::MouseButton::left));
+  r.applied(99, {std::nullopt, 10.0});  // past the end: not written
+  EXPECT_EQ(r.text(10),
+            "# formflight live recording\n"
+            "scenario \"scenarios/tandem.toml\"\n"
+            "size 640x360\nfps 30\noverlay on\ntime-per-frame 1.5tu\nframes 10\n"
+            "@frame 3\nmouse move 100 200\nmouse press left\n"
+            "@frame 4\nmouse release left\n"
+            "@frame 5\napplied thrust.epsilon 3.338e-05\napplied thrust.power 1\napplied thruster.2 off\n"
+            "applied gravity point\napplied time-scale 86400\n");
+}
+
+}  // namespace
+}  // namespace ff
