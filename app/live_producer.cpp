@@ -23,8 +23,8 @@ void check_time_scale(double time_scale) {
 
 double LiveProducer::frame_tu(double time_scale, double fps) { return time_scale / fps / units::time_unit_s; }
 
-LiveProducer::LiveProducer(const SimulationSetup& setup, double fps, double time_scale, std::size_t capacity_frames)
-    : setup_(setup), sim_(setup), fps_(fps), time_scale_(time_scale), capacity_(std::max<std::size_t>(capacity_frames, 1)) {
+LiveProducer::LiveProducer(const SimulationSetup& setup, double fps, double time_scale)
+    : setup_(setup), sim_(setup), fps_(fps), time_scale_(time_scale) {
   if (!(fps > 0.0) || !std::isfinite(fps)) throw std::invalid_argument("live: fps must be positive");
   check_time_scale(time_scale);
   thread_ = std::thread([this] { produce(); });
@@ -94,7 +94,8 @@ void LiveProducer::run_frames() {
     const RunStatus status = sim_.advance_to(base_t + static_cast<double>(q - base_q) * dt);
     std::vector<LiveChange> changes;
     {
-      std::lock_guard lock(mutex_);
+      std::unique_lock lock(mutex_);
+      changed_.wait(lock, [&] { return stop_ || finished_ >= q - 1; });  // frame q - 1's changes are all in
       if (stop_) return;
       begun_ = q + 1;
       const auto [first, end] = scheduled_.equal_range(q);
@@ -116,9 +117,7 @@ void LiveProducer::run_frames() {
     LiveFrameSnapshots frame{q, std::move(trail), dressed(snapshot_of(sim_.state(), time_scale))};
     trail.clear();
     {
-      std::unique_lock lock(mutex_);
-      changed_.wait(lock, [this] { return stop_ || queue_.size() < capacity_; });
-      if (stop_) return;
+      std::lock_guard lock(mutex_);  // the gate above keeps at most one frame in the queue
       queue_.push_back(std::move(frame));
       if (status != RunStatus::ok) {
         status_ = status;
@@ -156,6 +155,14 @@ long long LiveProducer::submit(long long earliest, LiveChange change) {
   const long long frame = std::max(earliest, begun_);
   scheduled_.emplace(frame, std::move(change));
   return frame;
+}
+
+void LiveProducer::finish_frame(long long q) {
+  {
+    std::lock_guard lock(mutex_);
+    finished_ = std::max(finished_, q);
+  }
+  changed_.notify_all();
 }
 
 RunStatus LiveProducer::status() const {

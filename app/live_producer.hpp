@@ -14,10 +14,12 @@
 // change lands on a frame that a replay can name ("applied" lines). Whether and how fast frames are
 // consumed changes no bit of the trajectory: it depends only on the changes and their frames.
 //
-// The queue holds at most `capacity_frames` frames, so the simulation runs at most that many frames
-// ahead of the display (the live latency), and the thread waits when the display is behind.
+// Lockstep with the display, one frame ahead: the thread computes the state at t_{q+1} (and the
+// trail towards it) while the display draws frame q, but takes the changes of frame q + 1 only
+// after the display has called finish_frame(q). So a change made while drawing frame q (the
+// overlay's answer to that frame's input) always lands on frame q + 1, as the replay format's
+// semantics ask, and the simulation is never more than one frame ahead of the picture.
 #include <condition_variable>
-#include <cstddef>
 #include <deque>
 #include <exception>
 #include <map>
@@ -46,9 +48,9 @@ struct LiveFrameSnapshots {
 
 class LiveProducer {
  public:
-  // fps > 0: frames per wall second; time_scale > 0: simulated s per wall s; capacity_frames >= 1.
+  // fps > 0: frames per wall second; time_scale > 0: simulated s per wall s.
   // Throws std::invalid_argument for values out of range.
-  LiveProducer(const SimulationSetup& setup, double fps, double time_scale, std::size_t capacity_frames = 2);
+  LiveProducer(const SimulationSetup& setup, double fps, double time_scale);
   ~LiveProducer();  // stops and joins the thread
   LiveProducer(const LiveProducer&) = delete;
   LiveProducer& operator=(const LiveProducer&) = delete;
@@ -60,6 +62,9 @@ class LiveProducer {
   // that frame. Throws std::invalid_argument (check_change; a non-positive time-scale) before
   // anything is scheduled.
   long long submit(long long earliest, LiveChange change);
+  // The display has drawn frame q and made its changes: the thread may take frame q + 1's changes
+  // and go on. Call once per frame, in order, after next() returned frame q.
+  void finish_frame(long long q);
   void stop();
   RunStatus status() const;
 
@@ -74,12 +79,12 @@ class LiveProducer {
   SimulationSetup setup_;
   Simulation sim_;
   double fps_, time_scale_;
-  std::size_t capacity_;
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<LiveFrameSnapshots> queue_;
   std::multimap<long long, LiveChange> scheduled_;  // by frame; equal keys keep their order
-  long long begun_ = 0;  // frames below this have taken their changes
+  long long begun_ = 0;     // frames below this have taken their changes
+  long long finished_ = -1;  // the last frame the display has finished
   std::exception_ptr error_;
   bool done_ = false, stop_ = false;
   RunStatus status_ = RunStatus::ok;

@@ -113,9 +113,7 @@ LiveSession::LiveSession(const LiveSessionOptions& o) : impl_(std::make_unique<I
         o.record, LiveRecordingHeader{o.scenario_path, m.settings.width_px, m.settings.height_px, o.fps,
                                       LiveProducer::frame_tu(m.time_scale, o.fps)});
   if (!o.hash_log.empty()) m.hash_log = std::make_unique<AtomicFile>(o.hash_log);
-  // Two frames of snapshots ahead: enough to hide the simulation's jitter, little enough that a
-  // change lands one or two frames after the input that made it.
-  m.producer = std::make_unique<LiveProducer>(m.setup, o.fps, m.time_scale, 2);
+  m.producer = std::make_unique<LiveProducer>(m.setup, o.fps, m.time_scale);
 }
 
 LiveSession::~LiveSession() = default;
@@ -171,6 +169,7 @@ LiveSessionResult LiveSession::run(const std::atomic<bool>& stop) {
       const long long applied_at = m.producer->submit(q + 1, change);
       if (m.recorder) m.recorder->applied(applied_at, change);
     }
+    m.producer->finish_frame(q);
 
     std::shared_ptr<LiveFrame> frame = m.frames.buffer();
     m.renderer->read_rgba(frame->rgba);

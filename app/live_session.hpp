@@ -1,12 +1,12 @@
 #pragma once
 // The frame loop of `formflight live` (docs/LIVE.md): on the calling thread (the GL thread),
 // paced by the wall clock at fps (LivePacer), for each frame q:
-//   1. take frame q's snapshots from the LiveProducer (the simulation thread, <= 2 frames ahead);
+//   1. take frame q's snapshots from the LiveProducer (the simulation thread, one frame ahead);
 //   2. take the input that has arrived (LiveInbox), hand one frame's worth to the overlay by
 //      InputQueue's rule and record those events under frame q;
 //   3. draw the scene and the overlay; a parameter change or a new time-scale made in frame q goes
-//      to LiveProducer::submit(q + 1, ...), which names the frame m >= q + 1 at whose start it is
-//      applied, recorded as "applied" lines under frame m;
+//      to LiveProducer::submit(q + 1, ...), which applies it at the start of frame q + 1 (the
+//      producer runs in lockstep, one frame ahead), recorded as "applied" lines under that frame;
 //   4. read the frame back, publish it into the LiveFrameSlot (clients encode and fetch it; the
 //      loop never waits for them), write "frame q sim H image H" to the hash log, publish /state.
 // Every frame is drawn (the overlay needs all of them to see the input exactly as recorded), so the

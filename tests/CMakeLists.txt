@@ -28,3 +28,14 @@ endfunction()
 
 formflight_add_tests(${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp fast 300)
 formflight_add_tests(${CMAKE_CURRENT_SOURCE_DIR}/long/test_*.cpp long 7200)
+
+# The live mode's end-to-end test in headless Chromium (label "browser"; needs the packages
+# chromium and chromium-driver, which tools/setup.sh installs only with FORMFLIGHT_BROWSER_TESTS=1).
+find_program(FORMFLIGHT_CHROMIUM chromium)
+find_program(FORMFLIGHT_CHROMEDRIVER chromedriver)
+find_package(Python3 COMPONENTS Interpreter)
+if(FORMFLIGHT_CHROMIUM AND FORMFLIGHT_CHROMEDRIVER AND Python3_Interpreter_FOUND)
+  add_test(NAME browser_live COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/live_browser.py
+           --formflight $<TARGET_FILE:formflight> --chromium ${FORMFLIGHT_CHROMIUM} --chromedriver ${FORMFLIGHT_CHROMEDRIVER})
+  set_tests_properties(browser_live PROPERTIES LABELS browser TIMEOUT 300)
+endif()

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -50,9 +51,17 @@ std::vector<std::uint64_t> reference_hashes(const SimulationSetup& setup, long l
   return hashes;
 }
 
-std::vector<LiveFrameSnapshots> live_frames(LiveProducer& p, long long frames) {
+// Consumes frames as the live session does; `during(q)` runs while frame q is "drawn" (where the
+// session submits the overlay's changes), before finish_frame(q).
+std::vector<LiveFrameSnapshots> live_frames(LiveProducer& p, long long frames,
+                                            const std::function<void(long long)>& during = {}) {
   std::vector<LiveFrameSnapshots> out;
-  for (long long q = 0; q < frames; ++q) out.push_back(*p.next());
+  for (long long q = 0; q < frames; ++q) {
+    out.push_back(*p.next());
+    EXPECT_EQ(out.back().frame, q);
+    if (during) during(q);
+    p.finish_frame(q);
+  }
   return out;
 }
 
@@ -76,10 +85,12 @@ TEST(LiveProducer, UnchangedRunIsSnapshotProducersLattice) {
 TEST(LiveProducer, ChangeLandsOnAFrameBoundaryThatReplaysBitForBit) {
   const SimulationSetup setup = tandem();
   LiveProducer p(setup, kFps, kTimeScale);
-  // The thread is at most capacity + 1 frames in before anything is consumed, so frame 5 is free.
-  const long long m = p.submit(5, {epsilon_change(3e-6), std::nullopt});
+  // A change made while frame 4 is drawn lands on frame 5 (lockstep), whatever the thread timing.
+  long long m = -1;
+  const auto live = live_frames(p, 12, [&](long long q) {
+    if (q == 4) m = p.submit(5, {epsilon_change(3e-6), std::nullopt});
+  });
   EXPECT_EQ(m, 5);
-  const auto live = live_frames(p, 12);
   EXPECT_EQ(live[4].snapshot.thrust_terms[0].coefficient, 1e-6);
   EXPECT_EQ(live[5].snapshot.thrust_terms[0].coefficient, 3e-6);  // frame m carries the change
   EXPECT_TRUE(same_hashes(live, reference_hashes(setup, 12, {{5, epsilon_change(3e-6)}})));
@@ -91,16 +102,20 @@ TEST(LiveProducer, ChangeLandsOnAFrameBoundaryThatReplaysBitForBit) {
 TEST(LiveProducer, BoundaryCheckRejectsTheWrongFrame) {
   const SimulationSetup setup = tandem();
   LiveProducer p(setup, kFps, kTimeScale);
-  p.submit(5, {epsilon_change(3e-6), std::nullopt});
-  const auto live = live_frames(p, 12);
+  const auto live = live_frames(p, 12, [&](long long q) {
+    if (q == 4) p.submit(5, {epsilon_change(3e-6), std::nullopt});
+  });
   EXPECT_FALSE(same_hashes(live, reference_hashes(setup, 12, {{6, epsilon_change(3e-6)}})));
 }
 
 TEST(LiveProducer, TimeScaleSetsTheStepFromItsFrameOn) {
   const SimulationSetup setup = tandem();
   LiveProducer p(setup, kFps, kTimeScale);
-  EXPECT_EQ(p.submit(4, {std::nullopt, 2.0 * kTimeScale}), 4);
-  const auto live = live_frames(p, 8);
+  long long m = -1;
+  const auto live = live_frames(p, 8, [&](long long q) {
+    if (q == 3) m = p.submit(4, {std::nullopt, 2.0 * kTimeScale});
+  });
+  EXPECT_EQ(m, 4);
   const double dt = LiveProducer::frame_tu(kTimeScale, kFps), dt2 = LiveProducer::frame_tu(2.0 * kTimeScale, kFps);
   EXPECT_EQ(live[4].snapshot.t_tu, 4.0 * dt);
   EXPECT_EQ(live[4].snapshot.time_scale, 2.0 * kTimeScale);
