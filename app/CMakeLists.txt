@@ -19,6 +19,6 @@ target_link_libraries(formflight PRIVATE formflight_app_core)
 
 # Live mode (app/live_*): cpp-httplib (Debian builds it as a shared library with OpenSSL, zlib and
 # brotli; its Cflags carry the matching CPPHTTPLIB_* macros), libjpeg-turbo for the stream, GLFW
-# for --window.
-pkg_check_modules(FORMFLIGHT_LIVE REQUIRED IMPORTED_TARGET cpp-httplib libturbojpeg glfw3)
+# for --window (with EGL, to hand the thread from the off-screen context to the window's).
+pkg_check_modules(FORMFLIGHT_LIVE REQUIRED IMPORTED_TARGET cpp-httplib libturbojpeg glfw3 egl)
 target_link_libraries(formflight_app_core PUBLIC PkgConfig::FORMFLIGHT_LIVE)

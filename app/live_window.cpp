@@ -1,6 +1,7 @@
 #include "app/live_window.hpp"
 
 #define GLFW_INCLUDE_NONE
+#include <EGL/egl.h>
 #include <GLFW/glfw3.h>
 
 #include <stdexcept>
@@ -58,6 +59,14 @@ std::string utf8_of(unsigned cp) {
   return s;
 }
 
+// libglvnd lets a thread have one current context of one API (EGL or GLX) at a time: the
+// off-screen EGL context is released before the window's GLX context is made current (the
+// renderer makes its own context current again in each of its calls).
+void release_egl_context() {
+  if (eglGetCurrentContext() != EGL_NO_CONTEXT)
+    eglMakeCurrent(eglGetCurrentDisplay(), EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+}
+
 // Legacy GL 1.x entry points of the window's context.
 using GlViewport = void (*)(int, int, int, int);
 using GlRasterPos2f = void (*)(float, float);
@@ -87,6 +96,7 @@ struct LiveWindow::Impl {
 LiveWindow::LiveWindow(int width_px, int height_px, LiveInbox& inbox) : impl_(std::make_unique<Impl>(width_px, height_px, inbox)) {
   if (!glfwInit()) throw std::runtime_error("--window: no display (GLFW cannot start; DISPLAY or WAYLAND_DISPLAY unset?)");
   glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
+  release_egl_context();  // glfwCreateWindow makes the new context current
   impl_->window = glfwCreateWindow(width_px, height_px, "formflight live", nullptr, nullptr);
   if (!impl_->window) {
     glfwTerminate();
@@ -103,6 +113,7 @@ LiveWindow::LiveWindow(int width_px, int height_px, LiveInbox& inbox) : impl_(st
     glfwTerminate();
     throw std::runtime_error("--window: the window's GL context lacks glDrawPixels");
   }
+  glfwMakeContextCurrent(nullptr);
   glfwSetWindowUserPointer(impl_->window, impl_.get());
   glfwSetCursorPosCallback(impl_->window, [](GLFWwindow* w, double x, double y) {
     Impl& m = Impl::of(w);
@@ -138,6 +149,7 @@ LiveWindow::~LiveWindow() {
 
 bool LiveWindow::show(const LiveFrame& frame) {
   Impl& m = *impl_;
+  release_egl_context();
   glfwMakeContextCurrent(m.window);
   int fw = 0, fh = 0;
   glfwGetFramebufferSize(m.window, &fw, &fh);
@@ -146,6 +158,7 @@ bool LiveWindow::show(const LiveFrame& frame) {
   m.pixel_zoom(static_cast<float>(fw) / static_cast<float>(frame.width_px), -static_cast<float>(fh) / static_cast<float>(frame.height_px));
   m.draw_pixels(frame.width_px, frame.height_px, 0x1908 /* GL_RGBA */, 0x1401 /* GL_UNSIGNED_BYTE */, frame.rgba.data());
   glfwSwapBuffers(m.window);
+  glfwMakeContextCurrent(nullptr);
   glfwPollEvents();
   return !glfwWindowShouldClose(m.window);
 }
