@@ -39,3 +39,11 @@ if(FORMFLIGHT_CHROMIUM AND FORMFLIGHT_CHROMEDRIVER AND Python3_Interpreter_FOUND
            --formflight $<TARGET_FILE:formflight> --chromium ${FORMFLIGHT_CHROMIUM} --chromedriver ${FORMFLIGHT_CHROMEDRIVER})
   set_tests_properties(browser_live PROPERTIES LABELS browser TIMEOUT 300)
 endif()
+# `formflight live --window` under a virtual X server (label "window"; packages xvfb, xauth, xdotool).
+find_program(FORMFLIGHT_XVFB_RUN xvfb-run)
+find_program(FORMFLIGHT_XDOTOOL xdotool)
+if(FORMFLIGHT_XVFB_RUN AND FORMFLIGHT_XDOTOOL AND Python3_Interpreter_FOUND)
+  add_test(NAME window_live COMMAND ${FORMFLIGHT_XVFB_RUN} -a -s "-screen 0 1400x900x24" ${Python3_EXECUTABLE}
+           ${CMAKE_CURRENT_SOURCE_DIR}/e2e/live_window.py --formflight $<TARGET_FILE:formflight>)
+  set_tests_properties(window_live PROPERTIES LABELS window TIMEOUT 300)
+endif()
