@@ -1,0 +1,167 @@
+// The live HTTP server (app/live_server.hpp) on a free loopback port, without GL: frames are
+// published into the slot by hand. Checks the safety rules (Host check, token, malformed input
+// without effect, body limit, bounded waiting clients) and the frame and state endpoints.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "app/live_input.hpp"
+#include "app/live_server.hpp"
+// Last: it includes <resolv.h>, whose _res macro breaks Eigen's headers.
+#include <httplib.h>
+
+namespace ff {
+namespace {
+
+struct Fixture {
+  LiveFrameSlot frames;
+  LiveInbox inbox;
+  LiveStateBoard state;
+  std::unique_ptr<LiveServer> server;
+
+  explicit Fixture(std::string token = {}) {
+    LiveServerOptions o;
+    o.port = 0;
+    o.token = std::move(token);
+    o.page_html = "<html>page</html>";
+    server = std::make_unique<LiveServer>(o, frames, inbox, state);
+  }
+  httplib::Client client() const {
+    httplib::Client c("127.0.0.1", server->port());
+    c.set_read_timeout(10, 0);
+    return c;
+  }
+  void publish(long long q, std::uint64_t seq) {
+    auto f = frames.buffer();
+    f->frame = q;
+    f->input_seq = seq;
+    f->width_px = 16;
+    f->height_px = 8;
+    f->rgba.assign(16 * 8 * 4, static_cast<std::uint8_t>(40 * q));
+    frames.publish(f);
+  }
+};
+
+int status_of(const httplib::Result& r) { return r ? r->status : -1; }
+
+TEST(LiveServer, ServesThePageStateAndFrames) {
+  Fixture f;
+  f.state.set("{\"frame\":3}");
+  f.publish(3, 7);
+  auto c = f.client();
+  auto page = c.Get("/");
+  ASSERT_EQ(status_of(page), 200);
+  EXPECT_EQ(page->body, "<html>page</html>");
+  auto state = c.Get("/state");
+  ASSERT_EQ(status_of(state), 200);
+  EXPECT_EQ(state->body, "{\"frame\":3}");
+  auto frame = c.Get("/frame?after=-1");
+  ASSERT_EQ(status_of(frame), 200);
+  EXPECT_EQ(frame->get_header_value("Content-Type"), "image/jpeg");
+  EXPECT_EQ(frame->get_header_value("X-Frame"), "3");
+  EXPECT_EQ(frame->get_header_value("X-Input-Seq"), "7");
+  ASSERT_GE(frame->body.size(), 4u);
+  EXPECT_EQ(static_cast<unsigned char>(frame->body[0]), 0xff);  // JPEG SOI marker
+  EXPECT_EQ(static_cast<unsigned char>(frame->body[1]), 0xd8);
+  EXPECT_EQ(status_of(c.Get("/frame?after=x")), 400);
+  EXPECT_EQ(status_of(c.Get("/frame?after=-2")), 400);
+}
+
+TEST(LiveServer, LongPollWaitsForANewerFrame) {
+  Fixture f;
+  f.publish(0, 0);
+  std::thread later([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    f.publish(1, 0);
+  });
+  auto c = f.client();
+  auto frame = c.Get("/frame?after=0");
+  later.join();
+  ASSERT_EQ(status_of(frame), 200);
+  EXPECT_EQ(frame->get_header_value("X-Frame"), "1");
+}
+
+TEST(LiveServer, InputIsDecodedStrictlyAndNumbered) {
+  Fixture f;
+  auto c = f.client();
+  auto ok = c.Post("/input", "mouse move 1 2\nmouse press left\n", "text/plain");
+  ASSERT_EQ(status_of(ok), 200);
+  EXPECT_EQ(ok->body, "{\"seq\":1}");
+  auto bad = c.Post("/input", "mouse move 1 2\nmouse press thumb\n", "text/plain");
+  EXPECT_EQ(status_of(bad), 400);
+  EXPECT_NE(bad->body.find("line 2"), std::string::npos);
+  EXPECT_EQ(status_of(c.Post("/input", std::string(kMaxInputBodyBytes + 1, '\n'), "text/plain")), 413);
+  const auto events = f.inbox.take_all();  // the bad and oversized bodies left nothing
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].seq, 1u);
+  EXPECT_EQ(events[1].seq, 1u);
+  EXPECT_EQ(c.Post("/input", "wheel 1\n", "text/plain")->body, "{\"seq\":2}");
+}
+
+TEST(LiveServer, FullInboxRefusesWithoutQueueing) {
+  Fixture f;
+  auto c = f.client();
+  std::string body;
+  for (std::size_t i = 0; i < kMaxInputEvents; ++i) body += "wheel 1\n";
+  int refused = 0;
+  for (std::size_t i = 0; i < LiveInbox::kInboxEvents / kMaxInputEvents + 2; ++i)
+    if (status_of(c.Post("/input", body, "text/plain")) == 503) ++refused;
+  EXPECT_EQ(refused, 2);
+  EXPECT_EQ(f.inbox.take_all().size(), LiveInbox::kInboxEvents);
+}
+
+TEST(LiveServer, LoopbackRefusesForeignHostHeaders) {
+  Fixture f;
+  auto c = f.client();
+  EXPECT_EQ(status_of(c.Get("/state")), 200);
+  EXPECT_EQ(status_of(c.Get("/state", {{"Host", "evil.example:" + std::to_string(f.server->port())}})), 403);
+  EXPECT_EQ(status_of(c.Get("/state", {{"Host", "127.0.0.1:1"}})), 403);
+  EXPECT_EQ(status_of(c.Post("/input", {{"Host", "evil.example"}}, "wheel 1\n", "text/plain")), 403);
+  EXPECT_TRUE(f.inbox.take_all().empty());
+}
+
+TEST(LiveServer, TokenIsRequiredWhenSet) {
+  const std::string token = random_token();
+  ASSERT_EQ(token.size(), 32u);
+  EXPECT_NE(token, random_token());
+  Fixture f(token);
+  auto c = f.client();
+  EXPECT_EQ(status_of(c.Get("/state")), 403);
+  EXPECT_EQ(status_of(c.Get("/state?token=" + std::string(32, '0'))), 403);
+  EXPECT_EQ(status_of(c.Get("/state?token=" + token.substr(1))), 403);
+  EXPECT_EQ(status_of(c.Get("/state?token=" + token)), 200);
+  EXPECT_NE(f.server->url().find("?token=" + token), std::string::npos);
+}
+
+TEST(LiveServer, WaitingClientsAreBounded) {
+  Fixture f;
+  f.publish(0, 0);
+  // Four clients wait for frame 1 (held up to 2 s); a fifth is refused at once.
+  std::atomic<int> served{0};
+  std::vector<std::thread> waiting;
+  for (int i = 0; i < 4; ++i)
+    waiting.emplace_back([&] {
+      auto c = f.client();
+      if (status_of(c.Get("/frame?after=0")) == 200) ++served;
+    });
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  auto c = f.client();
+  EXPECT_EQ(status_of(c.Get("/frame?after=0")), 503);
+  f.publish(1, 0);
+  for (auto& t : waiting) t.join();
+  EXPECT_EQ(served.load(), 4);
+}
+
+TEST(LiveServer, LoopbackAddresses) {
+  EXPECT_TRUE(is_loopback_address("127.0.0.1"));
+  EXPECT_TRUE(is_loopback_address("::1"));
+  EXPECT_TRUE(is_loopback_address("localhost"));
+  EXPECT_FALSE(is_loopback_address("0.0.0.0"));
+  EXPECT_FALSE(is_loopback_address("192.168.1.5"));
+}
+
+}  // namespace
+}  // namespace ff
