@@ -123,6 +123,9 @@ LiveInbox& LiveSession::inbox() { return impl_->inbox; }
 const LiveStateBoard& LiveSession::state() const { return impl_->state; }
 int LiveSession::width_px() const { return impl_->settings.width_px; }
 int LiveSession::height_px() const { return impl_->settings.height_px; }
+std::optional<render::WidgetRect> LiveSession::widget_rect(std::string_view path) const {
+  return impl_->overlay->widget_rect(path);
+}
 void LiveSession::set_frame_hook(std::function<void(const LiveFrame&)> hook) { impl_->hook = std::move(hook); }
 
 LiveSessionResult LiveSession::run(const std::atomic<bool>& stop) {

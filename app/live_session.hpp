@@ -16,10 +16,13 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "app/live_frames.hpp"
 #include "app/live_server.hpp"
+#include "render/widget_rects.hpp"
 
 namespace ff {
 
@@ -63,6 +66,9 @@ class LiveSession {
   const LiveStateBoard& state() const;
   int width_px() const;
   int height_px() const;
+  // Where an overlay widget was in the last drawn frame (Overlay::widget_rect); on the loop's
+  // thread (e.g. in the frame hook).
+  std::optional<render::WidgetRect> widget_rect(std::string_view path) const;
 
  private:
   struct Impl;
