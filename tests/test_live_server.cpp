@@ -1,7 +1,11 @@
 // The live HTTP server (app/live_server.hpp) on a free loopback port, without GL: frames are
 // published into the slot by hand. Checks the safety rules (Host check, token, malformed input
 // without effect, body limit, bounded waiting clients) and the frame and state endpoints.
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <string>
@@ -153,6 +157,33 @@ TEST(LiveServer, WaitingClientsAreBounded) {
   f.publish(1, 0);
   for (auto& t : waiting) t.join();
   EXPECT_EQ(served.load(), 4);
+}
+
+// A client that asks for a frame and vanishes costs its worker only until the answer fails; the
+// server goes on serving (and the process survives the write to the closed socket).
+TEST(LiveServer, VanishedClientCostsNothing) {
+  Fixture f;
+  f.publish(0, 0);
+  for (int i = 0; i < 4; ++i) {
+    const int s = ::socket(AF_INET, SOCK_STREAM, 0);
+    ASSERT_GE(s, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(static_cast<std::uint16_t>(f.server->port()));
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(::connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+    const std::string request = "GET /frame?after=0 HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(f.server->port()) + "\r\n\r\n";
+    ASSERT_EQ(::send(s, request.data(), request.size(), 0), static_cast<ssize_t>(request.size()));
+    ::close(s);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  f.publish(1, 0);  // the vanished clients' answers go nowhere
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  f.publish(2, 0);
+  auto c = f.client();
+  auto frame = c.Get("/frame?after=1");
+  ASSERT_EQ(status_of(frame), 200);
+  EXPECT_EQ(frame->get_header_value("X-Frame"), "2");
 }
 
 TEST(LiveServer, LoopbackAddresses) {
