@@ -130,11 +130,13 @@ struct LiveServer::Impl {
   }
 
   void routes(int& port) {
-    server.new_task_queue = [this] { return new BoundedTaskQueue(options.max_clients + 4, 16); };
+    // A kept-alive connection holds its worker while idle (up to the keep-alive time-out), so there
+    // are workers for a few connections per client besides the waiting frame requests.
+    server.new_task_queue = [this] { return new BoundedTaskQueue(4 * options.max_clients, 16); };
     server.set_payload_max_length(kMaxInputBodyBytes);
     server.set_read_timeout(5, 0);
     server.set_write_timeout(5, 0);
-    server.set_keep_alive_timeout(5);
+    server.set_keep_alive_timeout(2);
     server.set_keep_alive_max_count(1000);
     server.set_pre_routing_handler([this, &port](const httplib::Request& req, httplib::Response& res) {
       if (allowed(req, port)) return httplib::Server::HandlerResponse::Unhandled;

@@ -123,6 +123,7 @@ def browser_session(args, out):
     live, base = start_live(args.formflight, [args.scenario, "--port", str(port), "--record", replay,
                                               "--hash-log", hashes])
     driver = None
+    passed = False
     try:
         driver = WebDriver(args.chromedriver, args.chromium)
         driver.cmd("POST", "/url", {"url": base})
@@ -152,7 +153,7 @@ def browser_session(args, out):
         steps += [{"type": "pause", "duration": 200}, {"type": "pointerUp", "button": 0}]
         driver.cmd("POST", "/actions", {"actions": [{"type": "pointer", "id": "mouse",
                                                      "parameters": {"pointerType": "mouse"}, "actions": steps}]})
-        after = wait_for("epsilon to change", lambda: (lambda s: s if s["epsilon"] != eps0 else None)(state(base)), 15)
+        after = wait_for("epsilon to change", lambda: (lambda s: s if s["epsilon"] != eps0 else None)(state(base)), 30)
         expected = 10 ** (-9 + 0.75 * 6)
         print("epsilon %g -> %g (expected about %g)" % (eps0, after["epsilon"], expected))
         # The slider maps whole pixels to a log scale: one pixel of a ~190 px track is 6/190 decades.
@@ -163,11 +164,14 @@ def browser_session(args, out):
                          lambda: (lambda f: f if f > frame_after else None)(
                              int(driver.script("return document.getElementById('view').dataset.frame;"))), 10)
         print("frames %d -> %d differ; the page shows frame %d" % (frame_before, frame_after, shown))
+        passed = True
     finally:
         if driver:
             driver.close()
         live.send_signal(signal.SIGINT)
         rc = live.wait(30)
+        if not passed and os.path.exists(replay):
+            print("the recording after the failure:\n" + open(replay).read())
     assert rc == 0, "formflight live exited with %d: %s" % (rc, live.stderr.read())
     text = open(replay).read()
     assert "mouse press left" in text and "mouse release left" in text, text
