@@ -3,9 +3,9 @@
 WebDriver HTTP API (python3 standard library only).
 
 1. Starts `formflight live` on a free loopback port with --record and --hash-log, and chromedriver.
-2. Loads the page in headless Chromium and waits until a frame has arrived (the <img> decoded one).
+2. Loads the page in headless Chromium and waits until a frame has arrived (drawn into its canvas).
 3. Drags the "Epsilon" slider from 25 % to 75 % of its track with WebDriver pointer actions on the
-   image (page pixels are frame pixels: the page shows the frame at its own size).
+   canvas (page pixels are frame pixels: the page shows the frame at its own size).
 4. Checks that the simulation's epsilon (GET /state) changed to about 10^(-9 + 0.75 * 6), that the
    frames after the drag differ from the one before, and that the page shows newer frames.
 5. Stops formflight with SIGINT and checks the recording (input events, an `applied thrust.epsilon`
@@ -129,7 +129,7 @@ def browser_session(args, out):
         driver.cmd("POST", "/url", {"url": base})
         wait_for("the first frame in the page",
                  lambda: driver.script("const v = document.getElementById('view');"
-                                       "return v.naturalWidth > 0 && v.dataset.frame !== undefined;"), 30)
+                                       "return v.width > 0 && v.dataset.frame !== undefined;"), 30)
         print("page shows a frame:", driver.script("return document.getElementById('view').dataset.frame;"))
         before = state(base)
         eps0 = before["epsilon"]
@@ -138,21 +138,33 @@ def browser_session(args, out):
         w, h = before["width"], before["height"]
         y = round((y0 + y1) / 2)
         xa, xb = round(track0 + 0.25 * (track1 - track0)), round(track0 + 0.75 * (track1 - track0))
-        img = driver.cmd("POST", "/element", {"using": "css selector", "value": "#view"})
-        element = next(iter(img.values()))
+        view = driver.cmd("POST", "/element", {"using": "css selector", "value": "#view"})
+        element = next(iter(view.values()))
         rect = driver.cmd("GET", "/element/%s/rect" % element)
         assert round(rect["width"]) == w and round(rect["height"]) == h, rect  # frame pixels = page pixels
 
         def move(x, duration=0):  # viewport coordinates of frame pixel (x, y)
             return {"type": "pointerMove", "origin": "viewport", "x": int(round(rect["x"] + x)),
                     "y": int(round(rect["y"] + y)), "duration": duration}
-        steps = [move(xa), {"type": "pause", "duration": 200}, {"type": "pointerDown", "button": 0},
-                 {"type": "pause", "duration": 200}]
+
+        def act(*steps):
+            driver.cmd("POST", "/actions", {"actions": [{"type": "pointer", "id": "mouse",
+                                                         "parameters": {"pointerType": "mouse"},
+                                                         "actions": list(steps)}]})
+
+        def pointer_at(x):
+            # Each step waits until the page has sent the pointer's position: under load Chromium
+            # can dispatch a press before an earlier move has reached the page.
+            want = "%d %d" % (x, y)
+            wait_for("the page to see the pointer at " + want,
+                     lambda: driver.script("return document.getElementById('view').dataset.pointer;") == want, 10)
+        act(move(xa))
+        pointer_at(xa)
+        act({"type": "pointerDown", "button": 0})
         for i in range(1, 11):
-            steps += [move(xa + (xb - xa) * i / 10, 30)]
-        steps += [{"type": "pause", "duration": 200}, {"type": "pointerUp", "button": 0}]
-        driver.cmd("POST", "/actions", {"actions": [{"type": "pointer", "id": "mouse",
-                                                     "parameters": {"pointerType": "mouse"}, "actions": steps}]})
+            act(move(round(xa + (xb - xa) * i / 10), 30))
+        pointer_at(xb)
+        act({"type": "pointerUp", "button": 0})
         after = wait_for("epsilon to change", lambda: (lambda s: s if s["epsilon"] != eps0 else None)(state(base)), 30)
         expected = 10 ** (-9 + 0.75 * 6)
         print("epsilon %g -> %g (expected about %g)" % (eps0, after["epsilon"], expected))
