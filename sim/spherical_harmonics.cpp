@@ -11,6 +11,8 @@ namespace ff {
 
 namespace {
 
+constexpr std::size_t kGroup = 8;  // the widest lane kernel (AVX-512F)
+
 void check_arguments(const GravityField& field, int degree, int order) {
   const auto fail = [](const std::string& message) { throw std::invalid_argument("spherical harmonics: " + message); };
   if (degree < 2) fail("degree " + std::to_string(degree) + " must be >= 2 (degrees 0 and 1 are not perturbations)");
@@ -79,6 +81,42 @@ SphericalHarmonicGravity::SphericalHarmonicGravity(const GravityField& field, in
       rows_.push_back(row);
     }
   }
+  // Order j's rows n = j..N, read from its pair's slot (rows of a pair start at n = 2p).
+  order_start_.resize(static_cast<std::size_t>(last_column_) + 1);
+  for (int j = 0; j <= last_column_; ++j) {
+    order_start_[static_cast<std::size_t>(j)] = order_rows_.size();
+    const int p = j / 2, slot = j % 2;
+    const PairRow* pair = pair_rows(p);
+    for (int n = j; n <= big_n; ++n) {
+      const PairRow& row = pair[n - 2 * p];
+      order_rows_.push_back({row.alpha[slot], row.beta[slot], row.c[slot], row.s[slot], row.kc[slot], row.ks[slot]});
+    }
+  }
+  set_lanes(GravityLanes::automatic);
+}
+
+bool SphericalHarmonicGravity::lanes_supported(GravityLanes lanes) {
+  switch (lanes) {
+    case GravityLanes::automatic:
+    case GravityLanes::scalar:
+      return true;
+    case GravityLanes::avx2:
+      return gravity_lanes::supports_avx2();
+    case GravityLanes::avx512:
+      return gravity_lanes::supports_avx512() && gravity_lanes::supports_avx2();
+  }
+  return false;
+}
+
+void SphericalHarmonicGravity::set_lanes(GravityLanes lanes) {
+  if (lanes == GravityLanes::automatic) {
+    lanes_ = lanes_supported(GravityLanes::avx512) ? GravityLanes::avx512
+             : lanes_supported(GravityLanes::avx2) ? GravityLanes::avx2
+                                                   : GravityLanes::scalar;
+    return;
+  }
+  if (!lanes_supported(lanes)) throw std::invalid_argument("spherical harmonics: this processor lacks the requested SIMD lanes");
+  lanes_ = lanes;
 }
 
 std::string SphericalHarmonicGravity::description() const {
@@ -250,6 +288,56 @@ void SphericalHarmonicGravity::evaluate_one(const double* r_fixed, double* poten
   gradient[2] = scale * (total.du - u * radial);
 }
 
+void SphericalHarmonicGravity::evaluate_group(std::size_t count, double* x, double* y, double* z, double* potential,
+                                              double* gx, double* gy, double* gz) const {
+  // Measured per group (bench_gravity, BM_Ours_Batch): one or two satellites are cheaper one by
+  // one than in a mostly empty 4- or 8-lane pass; three or four fill the 4-lane kernel best. Every
+  // choice gives the same bits.
+  if (count <= 2) {
+    for (std::size_t i = 0; i < count; ++i) {
+      const double r_fixed[3] = {x[i], y[i], z[i]};
+      double gradient[3];
+      evaluate_one(r_fixed, &potential[i], gradient);
+      gx[i] = gradient[0];
+      gy[i] = gradient[1];
+      gz[i] = gradient[2];
+    }
+    return;
+  }
+  const bool four = count <= 4 && lanes_supported(GravityLanes::avx2);
+  const std::size_t lanes = four ? 4 : static_cast<std::size_t>(lane_count());
+  for (std::size_t i = count; i < lanes; ++i) {  // pad with the last point: a valid input, result unused
+    x[i] = x[count - 1];
+    y[i] = y[count - 1];
+    z[i] = z[count - 1];
+  }
+  const gravity_lanes::Tables tables{degree_, last_column_, mu_, radius_, diagonal_.data(), order_rows_.data(),
+                                     order_start_.data()};
+  if (!four && lanes_ == GravityLanes::avx512)
+    gravity_lanes::evaluate_avx512(tables, x, y, z, potential, gx, gy, gz);
+  else
+    gravity_lanes::evaluate_avx2(tables, x, y, z, potential, gx, gy, gz);
+}
+
+void SphericalHarmonicGravity::evaluate_fixed_batch(std::span<const Vec3> r_fixed, std::span<FixedValue> out) const {
+  if (lanes_ == GravityLanes::scalar) {
+    for (std::size_t k = 0; k < r_fixed.size(); ++k) out[k] = evaluate_fixed(r_fixed[k]);
+    return;
+  }
+  const auto lanes = static_cast<std::size_t>(lane_count());
+  for (std::size_t first = 0; first < r_fixed.size(); first += lanes) {
+    const std::size_t count = std::min(lanes, r_fixed.size() - first);
+    double x[kGroup], y[kGroup], z[kGroup], v[kGroup], gx[kGroup], gy[kGroup], gz[kGroup];
+    for (std::size_t i = 0; i < count; ++i) {
+      x[i] = r_fixed[first + i].x();
+      y[i] = r_fixed[first + i].y();
+      z[i] = r_fixed[first + i].z();
+    }
+    evaluate_group(count, x, y, z, v, gx, gy, gz);
+    for (std::size_t i = 0; i < count; ++i) out[first + i] = FixedValue{v[i], Vec3(gx[i], gy[i], gz[i])};
+  }
+}
+
 SphericalHarmonicGravity::FixedValue SphericalHarmonicGravity::evaluate_fixed(const Vec3& r_fixed) const {
   FixedValue value;
   evaluate_one(r_fixed.data(), &value.potential, value.gradient.data());
@@ -277,11 +365,23 @@ void SphericalHarmonicGravity::add_acceleration(double t_tu, std::span<const Vec
     a.y() += se * gx + ce * gy;
     a.z() += gz;
   };
-  for (std::size_t k = 0; k < r.size(); ++k) {
-    double fixed[3], potential, gradient[3];
-    to_fixed(r[k], fixed[0], fixed[1], fixed[2]);
-    evaluate_one(fixed, &potential, gradient);
-    add_inertial(a_tu2[k], gradient[0], gradient[1], gradient[2]);
+  if (lanes_ == GravityLanes::scalar) {
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      double fixed[3], potential, gradient[3];
+      to_fixed(r[k], fixed[0], fixed[1], fixed[2]);
+      evaluate_one(fixed, &potential, gradient);
+      add_inertial(a_tu2[k], gradient[0], gradient[1], gradient[2]);
+    }
+    return;
+  }
+  // All satellites in groups of lane_count(), one satellite per SIMD lane.
+  const auto lanes = static_cast<std::size_t>(lane_count());
+  for (std::size_t first = 0; first < r.size(); first += lanes) {
+    const std::size_t count = std::min(lanes, r.size() - first);
+    double x[kGroup], y[kGroup], z[kGroup], v[kGroup], gx[kGroup], gy[kGroup], gz[kGroup];
+    for (std::size_t i = 0; i < count; ++i) to_fixed(r[first + i], x[i], y[i], z[i]);
+    evaluate_group(count, x, y, z, v, gx, gy, gz);
+    for (std::size_t i = 0; i < count; ++i) add_inertial(a_tu2[first + i], gx[i], gy[i], gz[i]);
   }
 }
 

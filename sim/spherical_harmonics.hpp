@@ -23,6 +23,15 @@
 // order's recursion value). All recursion factors (square roots) and the coefficient products are
 // precomputed in the constructor, in the order the evaluation reads them.
 //
+// Many satellites: add_acceleration and evaluate_fixed_batch evaluate the satellites in groups of
+// 8 (AVX-512F) or 4 (AVX2), one satellite per SIMD lane with the coefficients shared
+// (spherical_harmonics_lanes.hpp), when the processor has those instructions; each lane's result
+// is bitwise the single-satellite result (tests/test_gravity_batch.cpp), so the choice of kernel
+// never changes a trajectory. A group that is not full is padded with copies of its last
+// satellite; groups of one or two satellites take the single-satellite path and groups of three or
+// four the 4-lane kernel (faster there, same bits). Without AVX2 (or with
+// set_lanes(GravityLanes::scalar)) each satellite is evaluated alone.
+//
 // Memory and speed: each order is a chain of two recursion values and six sums held in registers;
 // there is no scratch array and no heap allocation, and the evaluation is const and thread-safe.
 // Orders are recurred two at a time in the lanes of a 16-byte SIMD pack (GCC/Clang vector
@@ -36,14 +45,19 @@
 // radii 1.0..1.3, all latitudes including the exact poles; tests/test_spherical_harmonics.cpp).
 // Range: r > 0 (the series converges for r >= a_f); degree 2 <= N <= kMaxDegree, where the
 // Ā_nm(+-1) stay far from overflow (they grow like 10^(0.21 N)).
+#include <span>
 #include <string>
 #include <vector>
 
 #include "sim/earth_rotation.hpp"
 #include "sim/force_model.hpp"
 #include "sim/gravity_field.hpp"
+#include "sim/spherical_harmonics_lanes.hpp"
 
 namespace ff {
+
+// Which kernel evaluates groups of satellites: automatic = the widest the processor has.
+enum class GravityLanes { automatic, scalar, avx2, avx512 };
 
 class SphericalHarmonicGravity final : public ForceModel {
  public:
@@ -62,6 +76,16 @@ class SphericalHarmonicGravity final : public ForceModel {
     Vec3 gradient = Vec3::Zero();
   };
   FixedValue evaluate_fixed(const Vec3& r_fixed) const;
+  // evaluate_fixed for every point (out.size() == r_fixed.size()), in groups of lanes(): the
+  // same bits as evaluate_fixed point by point. No heap allocation.
+  void evaluate_fixed_batch(std::span<const Vec3> r_fixed, std::span<FixedValue> out) const;
+
+  // The kernel used for groups of satellites. lanes(request) selects one: automatic picks the
+  // widest supported; asking for one the processor lacks throws std::invalid_argument.
+  static bool lanes_supported(GravityLanes lanes);
+  void set_lanes(GravityLanes lanes);
+  GravityLanes lanes() const { return lanes_; }
+  int lane_count() const { return lanes_ == GravityLanes::avx512 ? 8 : lanes_ == GravityLanes::avx2 ? 4 : 1; }
 
   // The perturbing potential at time t_tu for an inertial position (R_E), in GM_E / R_E.
   double potential(double t_tu, const Vec3& r_inertial) const;
@@ -92,6 +116,9 @@ class SphericalHarmonicGravity final : public ForceModel {
   }
   // One satellite (Earth-fixed x, y, z), the two orders of each pair in the two lanes of a SIMD pack.
   void evaluate_one(const double* r_fixed, double* potential, double* gradient) const;
+  // 1..lane_count() points through the cheapest kernel for that count; x, y, z hold lane_count() values.
+  void evaluate_group(std::size_t count, double* x, double* y, double* z, double* potential, double* gx, double* gy,
+                      double* gz) const;
 
   std::string model_name_;
   int degree_, order_;
@@ -101,6 +128,10 @@ class SphericalHarmonicGravity final : public ForceModel {
   int pairs_;                     // (last_column_ + 2) / 2
   std::vector<double> diagonal_;  // Ā_jj, j = 0..last_column_
   std::vector<PairRow> rows_;     // pairs 0..pairs_ - 1
+  // The same factors order by order, for the satellite-lane kernels.
+  std::vector<gravity_lanes::OrderRow> order_rows_;
+  std::vector<std::size_t> order_start_;
+  GravityLanes lanes_ = GravityLanes::scalar;
 };
 
 }  // namespace ff

@@ -1,0 +1,14 @@
+// The 4-lane (avx2) kernel of spherical_harmonics_lanes.hpp. Everything after the target
+// pragma is this file's own code (the kernel includes nothing), so only it is built for avx2.
+#include "sim/spherical_harmonics_lanes.hpp"
+
+namespace ff::gravity_lanes {
+bool supports_avx2() { return __builtin_cpu_supports("avx2"); }
+}  // namespace ff::gravity_lanes
+
+#pragma GCC push_options
+#pragma GCC target("avx2")
+#define FF_LANES 4
+#define FF_LANES_FUNCTION evaluate_avx2
+#include "sim/spherical_harmonics_lanes_kernel.inc"
+#pragma GCC pop_options
