@@ -1,5 +1,6 @@
 #include "sim/thrust.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <cstdio>
@@ -16,6 +17,8 @@ constexpr double kCoincidentDistance = 1e-12;
 // Below this |sum of unit vectors| / (N - 1) the mean direction is lost to rounding (each unit
 // vector carries ~1e-16 error, so the direction would be uncertain by ~1e-6 rad at the threshold).
 constexpr double kCancelledMean = 1e-10;
+// Formations up to this size take the pair pass of add_mean_direction (its sums on the stack: 6 KiB).
+constexpr std::size_t kPairPassSatellites = 256;
 
 // x^exponent for x > 0. Integer and half-integer exponents up to 16 in magnitude use binary
 // powering and sqrt (IEEE-exact operations, so the bits do not depend on the libm); others std::pow.
@@ -137,11 +140,38 @@ void ThrustForce::add_pairwise(std::span<const Vec3> r, std::span<Vec3> a_tu2) c
 
 void ThrustForce::add_mean_direction(std::span<const Vec3> r, std::span<Vec3> a_tu2) const {
   const double epsilon = terms_.front().coefficient;
-  for (std::size_t k = 0; k < r.size(); ++k) {
+  const std::size_t n = r.size();
+  // Each pair's unit vector is computed once and used from both ends: unit(r_j - r_k) is exactly
+  // -unit(r_k - r_j) (IEEE subtraction and division are sign-symmetric), and with k ascending in the
+  // outer loop every satellite still receives its terms in ascending order of the other's index,
+  // so the sums have the bits of the per-satellite loop below. Half the square roots and divisions;
+  // the sums live on the stack (no heap), hence the limit.
+  if (n <= kPairPassSatellites) {
+    std::array<Vec3, kPairPassSatellites> sums;
+    std::array<std::size_t, kPairPassSatellites> others{};
+    for (std::size_t k = 0; k < n; ++k) sums[k].setZero();
+    for (std::size_t k = 0; k < n; ++k) {
+      for (std::size_t j = k + 1; j < n; ++j) {
+        if (!has_thruster_[k] && !has_thruster_[j]) continue;
+        const Vec3 away = r[k] - r[j];
+        const double distance = away.norm();
+        if (distance <= kCoincidentDistance) continue;
+        const Vec3 unit = away / distance;
+        sums[k] += unit;
+        sums[j] -= unit;
+        ++others[k];
+        ++others[j];
+      }
+    }
+    for (std::size_t k = 0; k < n; ++k)
+      if (has_thruster_[k]) add_mean_thrust(k, sums[k], others[k], epsilon, a_tu2);
+    return;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
     if (!has_thruster_[k]) continue;
     Vec3 sum = Vec3::Zero();
     std::size_t others = 0;
-    for (std::size_t j = 0; j < r.size(); ++j) {
+    for (std::size_t j = 0; j < n; ++j) {
       if (j == k) continue;
       const Vec3 away = r[k] - r[j];
       const double distance = away.norm();
@@ -149,12 +179,16 @@ void ThrustForce::add_mean_direction(std::span<const Vec3> r, std::span<Vec3> a_
       sum += away / distance;
       ++others;
     }
-    if (others == 0) continue;
-    const double sum_norm = sum.norm();
-    if (sum_norm < kCancelledMean * static_cast<double>(others)) continue;
-    if (noise_ != 0.0) sum = sum.cwiseProduct(factors_[k]);
-    a_tu2[k] += (epsilon / sum.norm()) * sum;
+    add_mean_thrust(k, sum, others, epsilon, a_tu2);
   }
+}
+
+void ThrustForce::add_mean_thrust(std::size_t k, Vec3 sum, std::size_t others, double epsilon, std::span<Vec3> a_tu2) const {
+  if (others == 0) return;
+  const double sum_norm = sum.norm();
+  if (sum_norm < kCancelledMean * static_cast<double>(others)) return;
+  if (noise_ != 0.0) sum = sum.cwiseProduct(factors_[k]);
+  a_tu2[k] += (epsilon / sum.norm()) * sum;
 }
 
 double ThrustForce::potential(std::span<const Vec3> r) const {

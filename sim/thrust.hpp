@@ -97,6 +97,8 @@ class ThrustForce final : public ForceModel {
   double radial_factor(double distance) const;  // sum_n n c_n Delta^(n-2)
   void add_pairwise(std::span<const Vec3> r, std::span<Vec3> a_tu2) const;
   void add_mean_direction(std::span<const Vec3> r, std::span<Vec3> a_tu2) const;
+  // Satellite k's share of add_mean_direction from the sum of its unit vectors away from `others` others.
+  void add_mean_thrust(std::size_t k, Vec3 sum, std::size_t others, double epsilon, std::span<Vec3> a_tu2) const;
 
   std::vector<PowerTerm> config_terms_;
   std::vector<Term> terms_;
