@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/bench_commands.hpp"
 #include "app/commands.hpp"
 #include "app/frame_size.hpp"
 #include "app/render_pipeline.hpp"
@@ -216,6 +217,9 @@ void add_bench_command(CLI::App& root, int& exit_code) {
   render->add_flag("--no-overlay", o->no_overlay, "measure without the ImGui overlay");
   render->add_flag("--peer", o->peer, "also time the matplotlib + ffmpeg peer (bench/peers/matplotlib_animation.py)");
   render->callback([o, &exit_code] { exit_code = bench_render(*o); });
+  add_bench_propagate_command(*bench, exit_code);
+  add_bench_scaling_command(*bench, exit_code);
+  add_bench_resources_commands(*bench, exit_code);
 }
 
 }  // namespace ff
