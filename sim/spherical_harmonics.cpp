@@ -290,9 +290,25 @@ void SphericalHarmonicGravity::evaluate_one(const double* r_fixed, double* poten
 
 void SphericalHarmonicGravity::evaluate_group(std::size_t count, double* x, double* y, double* z, double* potential,
                                               double* gx, double* gy, double* gz) const {
-  // Measured per group (bench_gravity, BM_Ours_Batch): one or two satellites are cheaper one by
-  // one than in a mostly empty 4- or 8-lane pass; three or four fill the 4-lane kernel best. Every
-  // choice gives the same bits.
+  // Measured per group (bench_gravity, BM_Ours_Batch): two satellites are cheapest in the
+  // single-satellite layout with both satellites in one AVX2 register (evaluate_two_avx2), one
+  // alone; three or four fill the 4-lane kernel best, more the 8-lane one. Every choice gives the
+  // same bits.
+  if (count == 2) {  // lanes_ is avx2 or avx512 here
+    const double r0[3] = {x[0], y[0], z[0]}, r1[3] = {x[1], y[1], z[1]};
+    double gradient[6];
+    const gravity_lanes::PairTables tables{degree_, last_column_, pairs_, mu_, radius_, diagonal_.data(), rows_.data()};
+    if (lanes_ == GravityLanes::avx512)
+      gravity_lanes::evaluate_two_avx512(tables, r0, r1, potential, gradient);
+    else
+      gravity_lanes::evaluate_two_avx2(tables, r0, r1, potential, gradient);
+    for (std::size_t i = 0; i < 2; ++i) {
+      gx[i] = gradient[3 * i];
+      gy[i] = gradient[3 * i + 1];
+      gz[i] = gradient[3 * i + 2];
+    }
+    return;
+  }
   if (count <= 2) {
     for (std::size_t i = 0; i < count; ++i) {
       const double r_fixed[3] = {x[i], y[i], z[i]};

@@ -28,8 +28,9 @@
 // (spherical_harmonics_lanes.hpp), when the processor has those instructions; each lane's result
 // is bitwise the single-satellite result (tests/test_gravity_batch.cpp), so the choice of kernel
 // never changes a trajectory. A group that is not full is padded with copies of its last
-// satellite; groups of one or two satellites take the single-satellite path and groups of three or
-// four the 4-lane kernel (faster there, same bits). Without AVX2 (or with
+// satellite; a group of two takes the single-satellite layout with both satellites in one AVX2
+// register (two orders each), a group of one the single-satellite path, and groups of three or
+// four the 4-lane kernel (the fastest for each count; all give the same bits). Without AVX2 (or with
 // set_lanes(GravityLanes::scalar)) each satellite is evaluated alone.
 //
 // Memory and speed: each order is a chain of two recursion values and six sums held in registers;
@@ -101,14 +102,7 @@ class SphericalHarmonicGravity final : public ForceModel {
   const EarthRotation& rotation() const { return rotation_; }
 
  private:
-  // Two orders side by side: pair p holds orders j = 2p (slot 0) and j + 1 (slot 1), rows
-  // n = 2p..N in increasing n. Slot 1 is zero in row n = 2p, where its order has not begun, and
-  // everywhere when j + 1 > last_column_.
-  struct alignas(16) PairRow {
-    double alpha[2], beta[2];  // Ā_nj = alpha u Ā_{n-1,j} - beta Ā_{n-2,j}
-    double c[2], s[2];         // C̄nj, S̄nj (zero for n < 2 and for j > M)
-    double kc[2], ks[2];       // k_{n,j-1} C̄_{n,j-1}, k_{n,j-1} S̄_{n,j-1}: d/du of order j - 1
-  };
+  using PairRow = gravity_lanes::PairRow;  // two orders side by side (spherical_harmonics_lanes.hpp)
   const PairRow* pair_rows(int p) const {
     // Pair p follows pairs i = 0..p-1 of N + 1 - 2i rows each: p (N + 2 - p) rows in all.
     const auto pp = static_cast<std::size_t>(p);

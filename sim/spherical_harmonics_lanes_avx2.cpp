@@ -1,5 +1,7 @@
-// The 4-lane (avx2) kernel of spherical_harmonics_lanes.hpp. Everything after the target
+// The 4-lane (avx2) kernels of spherical_harmonics_lanes.hpp. Everything after the target
 // pragma is this file's own code (the kernel includes nothing), so only it is built for avx2.
+#include <immintrin.h>  // _mm256_broadcast_pd; its functions carry their own target attributes
+
 #include "sim/spherical_harmonics_lanes.hpp"
 
 namespace ff::gravity_lanes {
@@ -10,5 +12,7 @@ bool supports_avx2() { return __builtin_cpu_supports("avx2"); }
 #pragma GCC target("avx2")
 #define FF_LANES 4
 #define FF_LANES_FUNCTION evaluate_avx2
+#define FF_PAIR_FUNCTION evaluate_two_avx2
 #include "sim/spherical_harmonics_lanes_kernel.inc"
+#include "sim/spherical_harmonics_pair_kernel.inc"
 #pragma GCC pop_options

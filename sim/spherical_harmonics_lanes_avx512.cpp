@@ -1,14 +1,18 @@
-// The 8-lane (avx512) kernel of spherical_harmonics_lanes.hpp. Everything after the target
+// The 8-lane (avx512) kernels of spherical_harmonics_lanes.hpp. Everything after the target
 // pragma is this file's own code (the kernel includes nothing), so only it is built for avx512.
+#include <immintrin.h>  // _mm256_broadcast_pd; its functions carry their own target attributes
+
 #include "sim/spherical_harmonics_lanes.hpp"
 
 namespace ff::gravity_lanes {
-bool supports_avx512() { return __builtin_cpu_supports("avx512f"); }
+bool supports_avx512() { return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl"); }
 }  // namespace ff::gravity_lanes
 
 #pragma GCC push_options
-#pragma GCC target("avx512f")
+#pragma GCC target("avx512f,avx512vl")
 #define FF_LANES 8
 #define FF_LANES_FUNCTION evaluate_avx512
+#define FF_PAIR_FUNCTION evaluate_two_avx512
 #include "sim/spherical_harmonics_lanes_kernel.inc"
+#include "sim/spherical_harmonics_pair_kernel.inc"
 #pragma GCC pop_options

@@ -51,6 +51,12 @@ inline void lane_step(LaneChain& c, const ff::gravity_lanes::OrderRow& row, Lane
   c.ds += row.ks * q;
 }
 
+// Row n = j of order j (no lambda: GCC does not give lambdas the target of the enclosing pragma).
+inline void lane_seed_order(const ff::gravity_lanes::Tables& tab, LaneChain& c, int j, Lanes rho, Lanes& rho_j) {
+  if (j > 0) rho_j *= rho;
+  lane_seed(c, tab.rows[tab.order_start[j]], tab.diagonal[j] * rho_j, 2.0 * j + 1.0);
+}
+
 struct LaneTotals {
   Lanes zr, zi, zr1, zi1, v, ds, dt, du, radial;
 };
@@ -85,22 +91,17 @@ void FF_LANES_FUNCTION(const Tables& tab, const double* x, const double* y, cons
   const Lanes rho_u = rho * u, rho2 = rho * rho;
   const Lanes zero = {}, one = zero + 1.0;
   LaneTotals total{one, zero, zero, zero, zero, zero, zero, zero, zero};
-  Lanes rho_j = one;
+  Lanes rho_j = one;  // rho^j of the latest order seeded
   const int big_n = tab.degree;
-
-  const auto seed_order = [&](LaneChain& c, int j) {
-    if (j > 0) rho_j *= rho;
-    lane_seed(c, tab.rows[tab.order_start[j]], tab.diagonal[j] * rho_j, 2.0 * j + 1.0);
-  };
 
   int j = 0;
   for (; j + 1 <= tab.last_column; j += 2) {  // orders j and j + 1 side by side (independent chains)
     const OrderRow* row_a = tab.rows + tab.order_start[j];
     const OrderRow* row_b = tab.rows + tab.order_start[j + 1];
     LaneChain a, b;
-    seed_order(a, j);
+    lane_seed_order(tab, a, j, rho, rho_j);
     lane_step(a, row_a[1], rho_u, rho2);
-    seed_order(b, j + 1);
+    lane_seed_order(tab, b, j + 1, rho, rho_j);
     for (int n = j + 2; n <= big_n; ++n) {
       lane_step(a, row_a[n - j], rho_u, rho2);
       lane_step(b, row_b[n - j - 1], rho_u, rho2);
@@ -111,7 +112,7 @@ void FF_LANES_FUNCTION(const Tables& tab, const double* x, const double* y, cons
   if (j <= tab.last_column) {  // a last single order
     const OrderRow* row = tab.rows + tab.order_start[j];
     LaneChain a;
-    seed_order(a, j);
+    lane_seed_order(tab, a, j, rho, rho_j);
     for (int n = j + 1; n <= big_n; ++n) lane_step(a, row[n - j], rho_u, rho2);
     lane_add_order(total, a, j, s, t);
   }
