@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "sim/thrust_noise.hpp"
+#include "sim/thrust_pairs.hpp"
 
 namespace ff {
 
@@ -17,7 +18,7 @@ constexpr double kCoincidentDistance = 1e-12;
 // Below this |sum of unit vectors| / (N - 1) the mean direction is lost to rounding (each unit
 // vector carries ~1e-16 error, so the direction would be uncertain by ~1e-6 rad at the threshold).
 constexpr double kCancelledMean = 1e-10;
-// Formations up to this size take the pair pass of add_mean_direction (its sums on the stack: 6 KiB).
+// Formations up to this size take the pair pass of add_mean_direction (its arrays on the stack: 22 KiB).
 constexpr std::size_t kPairPassSatellites = 256;
 
 // x^exponent for x > 0. Integer and half-integer exponents up to 16 in magnitude use binary
@@ -144,19 +145,25 @@ void ThrustForce::add_mean_direction(std::span<const Vec3> r, std::span<Vec3> a_
   // Each pair's unit vector is computed once and used from both ends: unit(r_j - r_k) is exactly
   // -unit(r_k - r_j) (IEEE subtraction and division are sign-symmetric), and with k ascending in the
   // outer loop every satellite still receives its terms in ascending order of the other's index,
-  // so the sums have the bits of the per-satellite loop below. Half the square roots and divisions;
-  // the sums live on the stack (no heap), hence the limit.
+  // so the sums have the bits of the per-satellite loop below. Half the square roots and divisions,
+  // and those in SIMD (thrust_pairs.hpp); the sums live on the stack (no heap), hence the limit.
   if (n <= kPairPassSatellites) {
+    std::array<double, kPairPassSatellites> x, y, z, ux, uy, uz, distance;
     std::array<Vec3, kPairPassSatellites> sums;
     std::array<std::size_t, kPairPassSatellites> others{};
-    for (std::size_t k = 0; k < n; ++k) sums[k].setZero();
     for (std::size_t k = 0; k < n; ++k) {
+      x[k] = r[k].x();
+      y[k] = r[k].y();
+      z[k] = r[k].z();
+      sums[k].setZero();
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      thrust_pairs::unit_vectors(x.data(), y.data(), z.data(), k, k + 1, n, ux.data(), uy.data(), uz.data(),
+                                 distance.data());
       for (std::size_t j = k + 1; j < n; ++j) {
         if (!has_thruster_[k] && !has_thruster_[j]) continue;
-        const Vec3 away = r[k] - r[j];
-        const double distance = away.norm();
-        if (distance <= kCoincidentDistance) continue;
-        const Vec3 unit = away / distance;
+        if (distance[j] <= kCoincidentDistance) continue;
+        const Vec3 unit(ux[j], uy[j], uz[j]);
         sums[k] += unit;
         sums[j] -= unit;
         ++others[k];

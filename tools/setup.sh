@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 packages=(
   g++ cmake ninja-build pkg-config
   libeigen3-dev liberfa-dev libtomlplusplus-dev libcli11-dev
-  libgtest-dev libgmock-dev libgeographiclib-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libgeographiclib-dev libbenchmark-dev libboost-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev libglm-dev libstb-dev libimgui-dev
   xplanet-images fonts-dejavu-core
