@@ -150,8 +150,9 @@ void ThrustForce::add_mean_direction(std::span<const Vec3> r, std::span<Vec3> a_
   if (n <= kPairPassSatellites) {
     std::array<double, kPairPassSatellites> x, y, z, ux, uy, uz, distance;
     std::array<Vec3, kPairPassSatellites> sums;
-    std::array<std::size_t, kPairPassSatellites> others{};
+    std::array<std::size_t, kPairPassSatellites> others;
     for (std::size_t k = 0; k < n; ++k) {
+      others[k] = 0;
       x[k] = r[k].x();
       y[k] = r[k].y();
       z[k] = r[k].z();
