@@ -24,7 +24,7 @@
 // precomputed in the constructor, in the order the evaluation reads them.
 //
 // Many satellites: add_acceleration and evaluate_fixed_batch evaluate the satellites in groups of
-// 8 (AVX-512F) or 4 (AVX2), one satellite per SIMD lane with the coefficients shared
+// 8 (AVX-512F with VL) or 4 (AVX2), one satellite per SIMD lane with the coefficients shared
 // (spherical_harmonics_lanes.hpp), when the processor has those instructions; each lane's result
 // is bitwise the single-satellite result (tests/test_gravity_batch.cpp), so the choice of kernel
 // never changes a trajectory. A group that is not full is padded with copies of its last
@@ -37,9 +37,9 @@
 // there is no scratch array and no heap allocation, and the evaluation is const and thread-safe.
 // Orders are recurred two at a time in the lanes of a 16-byte SIMD pack (GCC/Clang vector
 // extensions, lane-wise IEEE arithmetic), and two such pairs side by side to hide the latency of
-// the recursion. The per-row helpers are generic in the pack type, whose lanes could as well hold
-// several satellites (the layout for wider SIMD; at 16 bytes it measured slower than packing
-// orders). Results do not depend on the packing: each order's rows are summed in increasing n
+// the recursion (for one satellite, at 16 bytes, this beats one satellite per lane; from three
+// satellites on, 32- and 64-byte lanes of satellites win: bench_gravity). Results do not depend on
+// the packing: each order's rows are summed in increasing n
 // and the orders are added in increasing m, so the bits are those of a plain scalar loop.
 //
 // Accuracy: agrees with GeographicLib's Clenshaw summation to 5e-15 relative (EGM96 36x36, LEO
@@ -77,12 +77,13 @@ class SphericalHarmonicGravity final : public ForceModel {
     Vec3 gradient = Vec3::Zero();
   };
   FixedValue evaluate_fixed(const Vec3& r_fixed) const;
-  // evaluate_fixed for every point (out.size() == r_fixed.size()), in groups of lanes(): the
+  // evaluate_fixed for every point (out.size() == r_fixed.size()), in groups of lane_count(): the
   // same bits as evaluate_fixed point by point. No heap allocation.
   void evaluate_fixed_batch(std::span<const Vec3> r_fixed, std::span<FixedValue> out) const;
 
-  // The kernel used for groups of satellites. lanes(request) selects one: automatic picks the
-  // widest supported; asking for one the processor lacks throws std::invalid_argument.
+  // The kernel used for groups of satellites (the constructor picks automatic). set_lanes selects
+  // one: automatic the widest supported, scalar one satellite at a time; asking for one the
+  // processor lacks throws std::invalid_argument. All give the same bits.
   static bool lanes_supported(GravityLanes lanes);
   void set_lanes(GravityLanes lanes);
   GravityLanes lanes() const { return lanes_; }
