@@ -151,8 +151,10 @@ void ThrustForce::add_mean_direction(std::span<const Vec3> r, std::span<Vec3> a_
     std::array<double, kPairPassSatellites> x, y, z, ux, uy, uz, distance;
     std::array<Vec3, kPairPassSatellites> sums;
     std::array<std::size_t, kPairPassSatellites> others;
+    std::array<unsigned char, kPairPassSatellites> thrusting;  // has_thruster_ as bytes: cheaper to test
     for (std::size_t k = 0; k < n; ++k) {
       others[k] = 0;
+      thrusting[k] = has_thruster_[k] ? 1 : 0;
       x[k] = r[k].x();
       y[k] = r[k].y();
       z[k] = r[k].z();
@@ -162,8 +164,7 @@ void ThrustForce::add_mean_direction(std::span<const Vec3> r, std::span<Vec3> a_
       thrust_pairs::unit_vectors(x.data(), y.data(), z.data(), k, k + 1, n, ux.data(), uy.data(), uz.data(),
                                  distance.data());
       for (std::size_t j = k + 1; j < n; ++j) {
-        if (!has_thruster_[k] && !has_thruster_[j]) continue;
-        if (distance[j] <= kCoincidentDistance) continue;
+        if (!(thrusting[k] | thrusting[j]) || distance[j] <= kCoincidentDistance) continue;
         const Vec3 unit(ux[j], uy[j], uz[j]);
         sums[k] += unit;
         sums[j] -= unit;
