@@ -23,27 +23,42 @@
 // order's recursion value). All recursion factors (square roots) and the coefficient products are
 // precomputed in the constructor, in the order the evaluation reads them.
 //
+// Many satellites: add_acceleration and evaluate_fixed_batch evaluate the satellites in groups of
+// 8 (AVX-512F with VL) or 4 (AVX2), one satellite per SIMD lane with the coefficients shared
+// (spherical_harmonics_lanes.hpp), when the processor has those instructions; each lane's result
+// is bitwise the single-satellite result (tests/test_gravity_batch.cpp), so the choice of kernel
+// never changes a trajectory. A group that is not full is padded with copies of its last
+// satellite; a group of two takes the single-satellite layout with both satellites in one AVX2
+// register (two orders each), a group of one the single-satellite path, and groups of three or
+// four the 4-lane kernel (the fastest for each count; all give the same bits). Without AVX2 (or with
+// set_lanes(GravityLanes::scalar)) each satellite is evaluated alone.
+//
 // Memory and speed: each order is a chain of two recursion values and six sums held in registers;
 // there is no scratch array and no heap allocation, and the evaluation is const and thread-safe.
 // Orders are recurred two at a time in the lanes of a 16-byte SIMD pack (GCC/Clang vector
 // extensions, lane-wise IEEE arithmetic), and two such pairs side by side to hide the latency of
-// the recursion. The per-row helpers are generic in the pack type, whose lanes could as well hold
-// several satellites (the layout for wider SIMD; at 16 bytes it measured slower than packing
-// orders). Results do not depend on the packing: each order's rows are summed in increasing n
+// the recursion (for one satellite, at 16 bytes, this beats one satellite per lane; from three
+// satellites on, 32- and 64-byte lanes of satellites win: bench_gravity). Results do not depend on
+// the packing: each order's rows are summed in increasing n
 // and the orders are added in increasing m, so the bits are those of a plain scalar loop.
 //
 // Accuracy: agrees with GeographicLib's Clenshaw summation to 5e-15 relative (EGM96 36x36, LEO
 // radii 1.0..1.3, all latitudes including the exact poles; tests/test_spherical_harmonics.cpp).
 // Range: r > 0 (the series converges for r >= a_f); degree 2 <= N <= kMaxDegree, where the
 // Ā_nm(+-1) stay far from overflow (they grow like 10^(0.21 N)).
+#include <span>
 #include <string>
 #include <vector>
 
 #include "sim/earth_rotation.hpp"
 #include "sim/force_model.hpp"
 #include "sim/gravity_field.hpp"
+#include "sim/spherical_harmonics_lanes.hpp"
 
 namespace ff {
+
+// Which kernel evaluates groups of satellites: automatic = the widest the processor has.
+enum class GravityLanes { automatic, scalar, avx2, avx512 };
 
 class SphericalHarmonicGravity final : public ForceModel {
  public:
@@ -62,6 +77,17 @@ class SphericalHarmonicGravity final : public ForceModel {
     Vec3 gradient = Vec3::Zero();
   };
   FixedValue evaluate_fixed(const Vec3& r_fixed) const;
+  // evaluate_fixed for every point (out.size() == r_fixed.size()), in groups of lane_count(): the
+  // same bits as evaluate_fixed point by point. No heap allocation.
+  void evaluate_fixed_batch(std::span<const Vec3> r_fixed, std::span<FixedValue> out) const;
+
+  // The kernel used for groups of satellites (the constructor picks automatic). set_lanes selects
+  // one: automatic the widest supported, scalar one satellite at a time; asking for one the
+  // processor lacks throws std::invalid_argument. All give the same bits.
+  static bool lanes_supported(GravityLanes lanes);
+  void set_lanes(GravityLanes lanes);
+  GravityLanes lanes() const { return lanes_; }
+  int lane_count() const { return lanes_ == GravityLanes::avx512 ? 8 : lanes_ == GravityLanes::avx2 ? 4 : 1; }
 
   // The perturbing potential at time t_tu for an inertial position (R_E), in GM_E / R_E.
   double potential(double t_tu, const Vec3& r_inertial) const;
@@ -77,14 +103,7 @@ class SphericalHarmonicGravity final : public ForceModel {
   const EarthRotation& rotation() const { return rotation_; }
 
  private:
-  // Two orders side by side: pair p holds orders j = 2p (slot 0) and j + 1 (slot 1), rows
-  // n = 2p..N in increasing n. Slot 1 is zero in row n = 2p, where its order has not begun, and
-  // everywhere when j + 1 > last_column_.
-  struct alignas(16) PairRow {
-    double alpha[2], beta[2];  // Ā_nj = alpha u Ā_{n-1,j} - beta Ā_{n-2,j}
-    double c[2], s[2];         // C̄nj, S̄nj (zero for n < 2 and for j > M)
-    double kc[2], ks[2];       // k_{n,j-1} C̄_{n,j-1}, k_{n,j-1} S̄_{n,j-1}: d/du of order j - 1
-  };
+  using PairRow = gravity_lanes::PairRow;  // two orders side by side (spherical_harmonics_lanes.hpp)
   const PairRow* pair_rows(int p) const {
     // Pair p follows pairs i = 0..p-1 of N + 1 - 2i rows each: p (N + 2 - p) rows in all.
     const auto pp = static_cast<std::size_t>(p);
@@ -92,6 +111,9 @@ class SphericalHarmonicGravity final : public ForceModel {
   }
   // One satellite (Earth-fixed x, y, z), the two orders of each pair in the two lanes of a SIMD pack.
   void evaluate_one(const double* r_fixed, double* potential, double* gradient) const;
+  // 1..lane_count() points through the cheapest kernel for that count; x, y, z hold lane_count() values.
+  void evaluate_group(std::size_t count, double* x, double* y, double* z, double* potential, double* gx, double* gy,
+                      double* gz) const;
 
   std::string model_name_;
   int degree_, order_;
@@ -101,6 +123,10 @@ class SphericalHarmonicGravity final : public ForceModel {
   int pairs_;                     // (last_column_ + 2) / 2
   std::vector<double> diagonal_;  // Ā_jj, j = 0..last_column_
   std::vector<PairRow> rows_;     // pairs 0..pairs_ - 1
+  // The same factors order by order, for the satellite-lane kernels.
+  std::vector<gravity_lanes::OrderRow> order_rows_;
+  std::vector<std::size_t> order_start_;
+  GravityLanes lanes_ = GravityLanes::scalar;
 };
 
 }  // namespace ff
