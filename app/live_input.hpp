@@ -1,21 +1,20 @@
 #pragma once
 // The input channel of `formflight live`: a person's pointer, wheel and keyboard events as text,
-// one event per line, in the replay format's input syntax (docs/LIVE.md, "Input events"):
+// one event per line, in the replay format's input syntax (docs/REPLAY.md "Input events", read by
+// parse_input_statement in app/replay_parser.hpp; docs/LIVE.md "Input events"):
 //   mouse move X Y            pointer at frame pixel (X, Y), top-down, |X|, |Y| <= 100000
 //   mouse press|release left|right|middle
 //   wheel V [H]               notches, vertical (+ = away from the person) and horizontal, |V|, |H| <= 100
 //   key press|release NAME    NAME: tab left right up down page_up page_down home end insert delete
 //                             backspace space enter escape keypad_enter a c v x y z ctrl shift alt super
-//   text "S"                  typed UTF-8, 1..64 bytes, no control characters, no '"' or '\'
-// Words are separated by one or more spaces; a line ends with "\n" (a final line may lack it; "\r\n"
-// is accepted); empty lines are skipped. Decoding is strict and all-or-nothing: a body with any
-// malformed line, more than kMaxInputEvents events, a line over kMaxInputLineBytes or a body over
-// kMaxInputBodyBytes is rejected as a whole (InputDecodeError, naming the line), so a bad request
-// has no effect. encode_input() writes the same syntax back (numbers in their shortest round-trip
-// form), which is what the recorder writes into a replay file.
+//   text "S"                  typed UTF-8, 1..64 bytes, no control characters (\" and \\ escape)
+// A line ends with "\n" (a final line may lack it; "\r\n" is accepted); empty lines are skipped.
+// Decoding is strict and all-or-nothing: a body with any malformed line, more than kMaxInputEvents
+// events, a line over kMaxInputLineBytes or a body over kMaxInputBodyBytes is rejected as a whole
+// (InputDecodeError, naming the line), so a bad request has no effect. The recorder writes the
+// events back with input_statement (app/replay_recorder.hpp).
 #include <cstddef>
 #include <stdexcept>
-#include <string>
 #include <string_view>
 #include <vector>
 
@@ -40,13 +39,5 @@ render::InputEvent decode_input_line(std::string_view line);
 // Decodes a request body of event lines (see the header comment). Throws InputDecodeError
 // "line N: ..." for the first bad line, or naming the exceeded limit.
 std::vector<render::InputEvent> decode_input_body(std::string_view body);
-// The event as one line of the syntax above (no line end); decode_input_line reads it back to an
-// equal event. Throws std::invalid_argument for an event outside the limits (a text event that
-// could not be decoded, a non-finite coordinate).
-std::string encode_input(const render::InputEvent& event);
-
-// "tab", "page_up", ...; parse_key throws InputDecodeError for an unknown name.
-std::string_view key_name(render::OverlayKey key);
-render::OverlayKey parse_key(std::string_view name);
 
 }  // namespace ff

@@ -11,9 +11,10 @@
 #include "app/frame_size.hpp"
 #include "app/live_pacer.hpp"
 #include "app/live_producer.hpp"
-#include "app/live_recorder.hpp"
 #include "app/number_format.hpp"
 #include "app/render_pipeline.hpp"
+#include "app/replay_parameters.hpp"
+#include "app/replay_recorder.hpp"
 #include "app/scenario.hpp"
 #include "app/scenario_setup.hpp"
 #include "app/state_hash.hpp"
@@ -55,7 +56,8 @@ struct LiveSession::Impl {
   std::unique_ptr<render::FrameRenderer> renderer;
   std::unique_ptr<render::Overlay> overlay;
   std::unique_ptr<LiveProducer> producer;
-  std::unique_ptr<LiveRecorder> recorder;
+  std::unique_ptr<ReplayRecorder> recorder;
+  ReplayParameterState recorded_state;  // the parameters in force, for the recording's `applied` lines
   std::unique_ptr<AtomicFile> hash_log;
   LiveFrameSlot frames;
   LiveInbox inbox;
@@ -63,6 +65,17 @@ struct LiveSession::Impl {
   std::function<void(const LiveFrame&)> hook;
 
   explicit Impl(const LiveSessionOptions& o) : options(o), frames(o.jpeg_quality) {}
+
+  // The `applied` lines of a change the overlay made while drawing frame q, as `formflight replay`
+  // writes them (applied_values: thrust.epsilon / thrust.power as changed, thruster.K, gravity;
+  // then time-scale).
+  void record_change(long long q, const LiveChange& change) {
+    if (change.parameters) {
+      for (const auto& [name, value] : applied_values(*change.parameters, recorded_state)) recorder->overlay_applied(q, name, value);
+      recorded_state.apply(*change.parameters);
+    }
+    if (change.time_scale) recorder->overlay_applied(q, "time-scale", shortest_number(*change.time_scale));
+  }
 
   std::string state_json(const LiveFrameSnapshots& f, std::uint64_t input_seq) const {
     const Snapshot& s = f.snapshot;
@@ -94,7 +107,10 @@ struct LiveSession::Impl {
 
 LiveSession::LiveSession(const LiveSessionOptions& o) : impl_(std::make_unique<Impl>(o)) {
   Impl& m = *impl_;
-  if (!(o.fps >= 1.0 && o.fps <= 120.0)) throw std::invalid_argument("--fps must be 1..120");
+  // Whole numbers only: a recording's `fps` is one (docs/REPLAY.md), and its frame times are
+  // computed from it exactly as here.
+  if (!(o.fps >= 1.0 && o.fps <= 120.0) || o.fps != std::floor(o.fps))
+    throw std::invalid_argument("--fps must be a whole number 1..120");
   if (o.jpeg_quality < 1 || o.jpeg_quality > 100) throw std::invalid_argument("--jpeg-quality must be 1..100");
   m.scenario = load_scenario(o.scenario_path, asset_directory());
   m.setup = simulation_setup(m.scenario);
@@ -108,10 +124,12 @@ LiveSession::LiveSession(const LiveSessionOptions& o) : impl_(std::make_unique<I
   m.overlay = std::make_unique<render::Overlay>(
       *m.context, render::OverlaySettings{m.settings.width_px, m.settings.height_px, o.fps, m.time_scale},
       render::default_render_assets());
-  if (!o.record.empty())
-    m.recorder = std::make_unique<LiveRecorder>(
-        o.record, LiveRecordingHeader{o.scenario_path, m.settings.width_px, m.settings.height_px, o.fps,
-                                      LiveProducer::frame_tu(m.time_scale, o.fps)});
+  if (!o.record.empty()) {
+    m.recorder = std::make_unique<ReplayRecorder>(
+        ReplayRecordingHeader{o.scenario_path, m.settings.width_px, m.settings.height_px, static_cast<int>(o.fps), true,
+                              LiveProducer::frame_tu(m.time_scale, o.fps), 0});
+    m.recorded_state = ReplayParameterState::of(m.setup.thrust, m.setup.gravity, m.setup.initial.size());
+  }
   if (!o.hash_log.empty()) m.hash_log = std::make_unique<AtomicFile>(o.hash_log);
   m.producer = std::make_unique<LiveProducer>(m.setup, o.fps, m.time_scale);
 }
@@ -170,7 +188,10 @@ LiveSessionResult LiveSession::run(const std::atomic<bool>& stop) {
     }
     if (change.parameters || change.time_scale) {
       const long long applied_at = m.producer->submit(q + 1, change);
-      if (m.recorder) m.recorder->applied(applied_at, change);
+      // Lockstep: the change lands on frame q + 1, which a recording says with an `applied` line
+      // in frame q's block (docs/REPLAY.md, "Recordings").
+      if (applied_at != q + 1) throw std::logic_error("live: a change of frame q landed on frame " + std::to_string(applied_at));
+      if (m.recorder) m.record_change(q, change);
     }
     m.producer->finish_frame(q);
 
@@ -198,7 +219,10 @@ LiveSessionResult LiveSession::run(const std::atomic<bool>& stop) {
   }
   m.producer->stop();
   m.frames.close();
-  if (m.recorder) m.recorder->finish(result.frames);
+  if (m.recorder) {
+    m.recorder->set_frames(result.frames);
+    m.recorder->write(m.options.record);
+  }
   if (m.hash_log) {
     m.hash_log->write("final sim " + hash_hex(last_sim_hash) + "\n");
     m.hash_log->commit();

@@ -214,6 +214,58 @@ class Parser {
     return std::nullopt;
   }
 
+ public:
+  // An input statement (mouse, wheel, key, text; docs/REPLAY.md "Input events") as its event.
+  render::InputEvent input_event(const std::vector<Token>& w) const {
+    const std::string head = w[0].quoted ? "" : w[0].text;
+    if (head == "mouse") {
+      if (w.size() < 2) expect_words(w, 1, "mouse move X Y | mouse press BUTTON | mouse release BUTTON");
+      const std::string what = word(w[1]);
+      if (what == "move") {
+        expect_words(w, 3, "mouse move X Y (frame pixels)");
+        return render::InputEvent::move(static_cast<float>(number(w[2], "x in pixels")),
+                                        static_cast<float>(number(w[3], "y in pixels")));
+      }
+      if (what == "press" || what == "release") {
+        expect_words(w, 2, "mouse " + what + " left|right|middle");
+        const auto b = button(word(w[2]));
+        if (!b) at(w[2]).fail("unknown button '" + w[2].text + "'; valid: left, right, middle");
+        return what == "press" ? render::InputEvent::press(*b) : render::InputEvent::release(*b);
+      }
+      at(w[1]).fail("unknown mouse action '" + what + "'; valid: move, press, release");
+    }
+    if (head == "wheel") {
+      if (w.size() != 2 && w.size() != 3) expect_words(w, w.size() < 2 ? 1 : 2, "wheel VERTICAL [HORIZONTAL] (notches)");
+      return render::InputEvent::wheel(static_cast<float>(number(w[1], "notches")),
+                                       w.size() == 3 ? static_cast<float>(number(w[2], "notches")) : 0.0f);
+    }
+    if (head == "key") {
+      expect_words(w, 2, "key press|release NAME");
+      const std::string what = word(w[1]);
+      if (what != "press" && what != "release") at(w[1]).fail("unknown key action '" + what + "'; valid: press, release");
+      const auto& names = replay_key_names();
+      const auto it = std::find(names.begin(), names.end(), word(w[2]));
+      if (it == names.end()) at(w[2]).fail("unknown key '" + w[2].text + "'; valid keys: " + join(names));
+      const auto key = static_cast<render::OverlayKey>(it - names.begin());
+      return what == "press" ? render::InputEvent::key_down(key) : render::InputEvent::key_up(key);
+    }
+    if (head == "text") {
+      expect_words(w, 1, "text \"CHARACTERS\"");
+      return render::InputEvent::typed(string_of(w[1]));
+    }
+    at(w[0]).fail("unknown event '" + w[0].text + "'; valid: mouse, wheel, key, text");
+  }
+
+  // One input statement on its own (live mode's input lines): the tokens of `line`, no includes.
+  render::InputEvent input_line(std::string_view line, const std::string& file, int line_number) {
+    file_ = file;
+    line_ = line_number;
+    const std::vector<Token> w = tokens(line, file, line_number);
+    if (w.empty()) throw ReplayError(file, line_number, 1, "empty event");
+    return input_event(w);
+  }
+
+ private:
   void statement(const std::vector<Token>& w, const std::string& file, int line, const fs::path& base_dir,
                  std::vector<fs::path>& stack) {
     if (w.empty()) return;
@@ -335,44 +387,9 @@ class Parser {
       s.kind = ReplayStatement::Kind::chapter;
       s.text = string_of(w[1]);
       script_.statements.push_back(std::move(s));
-    } else if (head == "mouse") {
-      if (w.size() < 2) expect_words(w, 1, "mouse move X Y | mouse press BUTTON | mouse release BUTTON");
-      const std::string what = word(w[1]);
+    } else if (head == "mouse" || head == "wheel" || head == "key" || head == "text") {
       s.kind = ReplayStatement::Kind::input;
-      if (what == "move") {
-        expect_words(w, 3, "mouse move X Y (frame pixels)");
-        s.event = render::InputEvent::move(static_cast<float>(number(w[2], "x in pixels")),
-                                           static_cast<float>(number(w[3], "y in pixels")));
-      } else if (what == "press" || what == "release") {
-        expect_words(w, 2, "mouse " + what + " left|right|middle");
-        const auto b = button(word(w[2]));
-        if (!b) at(w[2]).fail("unknown button '" + w[2].text + "'; valid: left, right, middle");
-        s.event = what == "press" ? render::InputEvent::press(*b) : render::InputEvent::release(*b);
-      } else {
-        at(w[1]).fail("unknown mouse action '" + what + "'; valid: move, press, release");
-      }
-      script_.statements.push_back(std::move(s));
-    } else if (head == "wheel") {
-      if (w.size() != 2 && w.size() != 3) expect_words(w, w.size() < 2 ? 1 : 2, "wheel VERTICAL [HORIZONTAL] (notches)");
-      s.kind = ReplayStatement::Kind::input;
-      s.event = render::InputEvent::wheel(static_cast<float>(number(w[1], "notches")),
-                                          w.size() == 3 ? static_cast<float>(number(w[2], "notches")) : 0.0f);
-      script_.statements.push_back(std::move(s));
-    } else if (head == "key") {
-      expect_words(w, 2, "key press|release NAME");
-      const std::string what = word(w[1]);
-      if (what != "press" && what != "release") at(w[1]).fail("unknown key action '" + what + "'; valid: press, release");
-      const auto& names = replay_key_names();
-      const auto it = std::find(names.begin(), names.end(), word(w[2]));
-      if (it == names.end()) at(w[2]).fail("unknown key '" + w[2].text + "'; valid keys: " + join(names));
-      const auto key = static_cast<render::OverlayKey>(it - names.begin());
-      s.kind = ReplayStatement::Kind::input;
-      s.event = what == "press" ? render::InputEvent::key_down(key) : render::InputEvent::key_up(key);
-      script_.statements.push_back(std::move(s));
-    } else if (head == "text") {
-      expect_words(w, 1, "text \"CHARACTERS\"");
-      s.kind = ReplayStatement::Kind::input;
-      s.event = render::InputEvent::typed(string_of(w[1]));
+      s.event = input_event(w);
       script_.statements.push_back(std::move(s));
     } else if (head == "click") {
       expect_words(w, 1, "click \"WIDGET\"");
@@ -423,8 +440,8 @@ bool ReplayScript::is_recording() const {
 
 const std::vector<std::string>& replay_key_names() {
   static const std::vector<std::string> names = {
-      "tab", "left", "right", "up", "down", "page-up", "page-down", "home", "end", "insert", "delete", "backspace", "space",
-      "enter", "escape", "keypad-enter", "a", "c", "v", "x", "y", "z", "ctrl", "shift", "alt", "super"};
+      "tab", "left", "right", "up", "down", "page_up", "page_down", "home", "end", "insert", "delete", "backspace", "space",
+      "enter", "escape", "keypad_enter", "a", "c", "v", "x", "y", "z", "ctrl", "shift", "alt", "super"};
   return names;
 }
 
@@ -438,6 +455,11 @@ ReplayScript parse_replay_file(const std::filesystem::path& file) {
   parser.include(file, file.string(), stack, nullptr);
   parser.finish();
   return script;
+}
+
+render::InputEvent parse_input_statement(std::string_view line, const std::string& source_name, int line_number) {
+  ReplayScript unused;
+  return Parser(unused).input_line(line, source_name, line_number);
 }
 
 ReplayScript parse_replay_text(std::string_view text, const std::string& source_name, const std::filesystem::path& base_dir) {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "app/replay_script.hpp"
 
@@ -18,7 +19,13 @@ ReplayScript parse_replay_file(const std::filesystem::path& file);
 // Same, from text: `source_name` names it in messages and includes resolve against base_dir.
 ReplayScript parse_replay_text(std::string_view text, const std::string& source_name, const std::filesystem::path& base_dir);
 
-// The key names of `key press NAME` (render::OverlayKey in order): "tab", "left", ..., "ctrl".
+// One input statement (mouse move|press|release, wheel, key press|release, text; docs/REPLAY.md
+// "Input events") as its event, with the replay syntax (words, strings, comments). Throws
+// ReplayError "SOURCE:LINE:COL: message" for a malformed line or another statement. Live mode's
+// input channel reads its lines with it (app/live_input.hpp adds its limits).
+render::InputEvent parse_input_statement(std::string_view line, const std::string& source_name, int line_number);
+
+// The key names of `key press NAME` (render::OverlayKey in order): "tab", "left", ..., "page_up", ..., "super".
 const std::vector<std::string>& replay_key_names();
 std::string replay_key_name(render::OverlayKey key);
 

@@ -67,6 +67,9 @@ class ReplayRecorder {
     frames_[frame].overlay.push_back("applied " + name + " " + value);
   }
 
+  // The number of frames for the header (live mode knows it only at the end).
+  void set_frames(long long frames) { header_.frames = frames; }
+
   // The recording as text; the scenario path is written relative to `recording_folder`.
   std::string text(const std::filesystem::path& recording_folder) const;
   // Writes text(file's folder) atomically to `file` (IoError on failure).

@@ -230,6 +230,11 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
         render::default_render_assets());
     for (const auto& w : overlay->warnings()) result.warnings.push_back(w);
   }
+  // The frame times and time-scales, which the overlay's Time-scale slider changes (from the frame
+  // after the one it moved in) unless this is a recording, whose recorded values are in already.
+  ReplayFrameClock clock = tl.clock;
+  std::vector<double> scales = tl.time_scale;
+  double overlay_scale = overlay ? overlay->time_scale() : 0.0;
   const auto frame_view = [&](long long q) {
     bool changed = false;
     for (const ReplayStatement& s : frame_at(q).statements) {
@@ -240,7 +245,10 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
       if (s.kind == Kind::chapter && overlay) overlay->set_chapter(s.text);
     }
     if (changed && q > 0) renderer.set_view(view);
-    if (overlay && q > 0 && tl.time_scale[q] != tl.time_scale[q - 1]) overlay->set_time_scale(tl.time_scale[q]);
+    if (overlay && q > 0 && scales[q] != scales[q - 1]) {
+      overlay->set_time_scale(scales[q]);
+      overlay_scale = overlay->time_scale();
+    }
   };
   frame_view(0);
 
@@ -283,26 +291,38 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
   // After frame q's overlay: the simulation changes of frame q + 1, then release it.
   const auto end_of_frame = [&](long long q, const std::optional<ParameterChange>& made) {
     ParameterChange next;
-    if (made) {
-      const auto values = applied_values(*made, state);
-      for (const auto& [name, value] : values) {
-        result.overlay_applied.push_back("frame " + std::to_string(q) + ": applied " + name + " " + value);
-        if (!tl.recording) {
-          recorder.overlay_applied(q, name, value);
-          continue;
-        }
-        const ReplayStatement* expected = recorded.empty() ? nullptr : recorded.front().applied;
-        if (!expected || expected->name != name || expected->value != value)
-          throw ReplayDiverged("replay diverged at frame " + std::to_string(q) + ": the overlay applied " + name + " " + value +
-                               (!expected ? std::string(", and the recording has no further change")
-                                          : ", the recording's next change is applied " + expected->name + " " +
-                                                expected->value + " (" + expected->at.file + ":" +
-                                                std::to_string(expected->at.line) + ")"));
-        recorded.pop_front();
-      }
+    std::vector<std::pair<std::string, std::string>> values;
+    if (made) values = applied_values(*made, state);
+    std::optional<double> new_scale;
+    if (overlay && overlay->time_scale() != overlay_scale) {
+      new_scale = overlay_scale = overlay->time_scale();
+      values.emplace_back("time-scale", shortest_number(*new_scale));
+    }
+    for (const auto& [name, value] : values) {
+      result.overlay_applied.push_back("frame " + std::to_string(q) + ": applied " + name + " " + value);
       if (!tl.recording) {
+        recorder.overlay_applied(q, name, value);
+        continue;
+      }
+      const ReplayStatement* expected = recorded.empty() ? nullptr : recorded.front().applied;
+      if (!expected || expected->name != name || expected->value != value)
+        throw ReplayDiverged("replay diverged at frame " + std::to_string(q) + ": the overlay applied " + name + " " + value +
+                             (!expected ? std::string(", and the recording has no further change")
+                                        : ", the recording's next change is applied " + expected->name + " " +
+                                              expected->value + " (" + expected->at.file + ":" +
+                                              std::to_string(expected->at.line) + ")"));
+      recorded.pop_front();
+    }
+    if (!tl.recording) {
+      if (made) {
         state.apply(*made);
         next = *made;
+      }
+      if (new_scale && q + 1 < tl.frames) {
+        clock.set_time_scale(q + 1, *new_scale);
+        clock.compute();
+        scales.assign(clock.scales().begin(), clock.scales().begin() + tl.frames);
+        if (q + 2 < tl.frames) producer.retime(q + 2, clock.times());
       }
     }
     if (tl.recording) {

@@ -10,67 +10,44 @@
 
 namespace ff {
 
+void ReplayFrameClock::set_time_scale(long long q, double seconds_per_second) {
+  changes_[q].push_back({seconds_per_second / fps_ / units::time_unit_s, seconds_per_second, {}});
+}
+
+void ReplayFrameClock::compute() {
+  times_.assign(static_cast<std::size_t>(frames_), 0.0);
+  scales_.assign(static_cast<std::size_t>(frames_), 0.0);
+  double rate_tu = initial_tu_, anchor_t_tu = 0.0, scale = initial_tu_ * fps_ * units::time_unit_s;
+  bool paused = false;
+  long long anchor = 0;
+  for (long long q = 0; q < frames_; ++q) {
+    const auto i = static_cast<std::size_t>(q);
+    if (q > 0) times_[i] = anchor_t_tu + static_cast<double>(q - anchor) * (paused ? 0.0 : rate_tu);
+    if (const auto it = changes_.find(q); it != changes_.end()) {
+      for (const Change& c : it->second) {
+        if (c.rate_tu) {
+          rate_tu = *c.rate_tu;
+          scale = c.seconds_per_second;
+        }
+        if (c.paused) paused = *c.paused;
+      }
+      anchor = q;
+      anchor_t_tu = times_[i];
+    }
+    scales_[i] = scale;
+  }
+}
+
+std::optional<long long> ReplayFrameClock::first_frame_at(double t_tu, long long from) {
+  compute();
+  for (long long q = from; q < frames_; ++q)
+    if (times_[static_cast<std::size_t>(q)] >= t_tu) return q;
+  return std::nullopt;
+}
+
 namespace {
 
 using Kind = ReplayStatement::Kind;
-
-// The frame times: a time-scale set or a pause at frame q governs the interval from frame q to
-// q + 1 on. Times are taken from the start of the current rate (its anchor frame),
-// t_q = t_anchor + (q - anchor) * rate, so they do not drift over many frames.
-class FrameClock {
- public:
-  FrameClock(long long frames, double time_per_frame_tu, int fps) : frames_(frames), fps_(fps), initial_tu_(time_per_frame_tu) {}
-
-  void set_time_scale(long long q, double seconds_per_second) { changes_[q].push_back({seconds_per_second / fps_ / units::time_unit_s, {}}); }
-  void pause(long long q) { changes_[q].push_back({{}, true}); }
-  void resume(long long q) { changes_[q].push_back({{}, false}); }
-
-  // Fills times() and scales() from the changes made so far.
-  void compute() {
-    times_.assign(static_cast<std::size_t>(frames_), 0.0);
-    scales_.assign(static_cast<std::size_t>(frames_), 0.0);
-    double rate_tu = initial_tu_, anchor_t_tu = 0.0;
-    bool paused = false;
-    long long anchor = 0;
-    for (long long q = 0; q < frames_; ++q) {
-      const auto i = static_cast<std::size_t>(q);
-      if (q > 0) times_[i] = anchor_t_tu + static_cast<double>(q - anchor) * (paused ? 0.0 : rate_tu);
-      if (const auto it = changes_.find(q); it != changes_.end()) {
-        for (const Change& c : it->second) {
-          if (c.rate_tu) rate_tu = *c.rate_tu;
-          if (c.paused) paused = *c.paused;
-        }
-        anchor = q;
-        anchor_t_tu = times_[i];
-      }
-      scales_[i] = rate_tu * fps_ * units::time_unit_s;
-    }
-  }
-
-  // The first frame q >= from whose time is >= t_tu, with the changes made so far (later
-  // statements sit at the current frame or after it, so they cannot move an answer at or after
-  // the current frame; an answer before it is an error of the caller's); nullopt when none.
-  std::optional<long long> first_frame_at(double t_tu, long long from) {
-    compute();
-    for (long long q = from; q < frames_; ++q)
-      if (times_[static_cast<std::size_t>(q)] >= t_tu) return q;
-    return std::nullopt;
-  }
-
-  const std::vector<double>& times() const { return times_; }
-  const std::vector<double>& scales() const { return scales_; }
-
- private:
-  struct Change {
-    std::optional<double> rate_tu;
-    std::optional<bool> paused;
-  };
-  long long frames_;
-  int fps_;
-  double initial_tu_;
-  std::map<long long, std::vector<Change>> changes_;
-  std::vector<double> times_, scales_;
-};
 
 // The overlay's widget paths for a formation of `satellites` (render/overlay.hpp names them; a
 // path listed here can still be off screen, e.g. inside a closed header, which the run reports).
@@ -161,7 +138,7 @@ ReplayTimeline resolve_replay(ReplayScript script, const std::filesystem::path& 
     throw ReplayError(script.file.string(), 0, 0, "bad time per frame");
   tl.recording = script.is_recording();
 
-  FrameClock clock(tl.frames, tl.initial_time_per_frame_tu, h.fps);
+  ReplayFrameClock clock(tl.frames, tl.initial_time_per_frame_tu, h.fps);
   long long frame = 0;
   const ReplayStamp* last_stamp = nullptr;
   std::optional<ReplayStamp> current;
@@ -216,6 +193,8 @@ ReplayTimeline resolve_replay(ReplayScript script, const std::filesystem::path& 
             f.statements.back().name == s.name) {
           f.echo.back() = s;
         } else {
+          // The overlay's change of this frame: a new time-scale sets the step from the next frame on.
+          if (s.name == "time-scale" && frame + 1 < tl.frames) clock.set_time_scale(frame + 1, s.number);
           f.overlay_applied.push_back(s);
         }
         break;
@@ -237,6 +216,7 @@ ReplayTimeline resolve_replay(ReplayScript script, const std::filesystem::path& 
     }
   }
   clock.compute();
+  tl.clock = clock;
   tl.frame_times_tu = clock.times();
   tl.time_scale = clock.scales();
   if (frames_override && *frames_override < tl.frames) {

@@ -141,6 +141,21 @@ void SnapshotProducer::open_frame(long long q) {
   changed_.notify_all();
 }
 
+void SnapshotProducer::retime(long long from_frame, const std::vector<double>& times) {
+  std::lock_guard lock(mutex_);
+  if (!gated_ || frame_times_tu_.empty() || from_frame < 1 || from_frame - 1 <= opened_)
+    throw std::logic_error("snapshot producer: frame " + std::to_string(from_frame) + " can no longer be moved");
+  const auto from = static_cast<std::size_t>(from_frame);
+  const std::size_t end = std::min(frame_times_tu_.size(), times.size());
+  for (std::size_t q = from; q < end; ++q)
+    if (!std::isfinite(times[q]) || times[q] < (q == from ? frame_times_tu_[q - 1] : times[q - 1]))
+      throw std::invalid_argument("snapshot producer: frame times must be finite and non-decreasing (frame " + std::to_string(q) + ")");
+  // The simulation thread reads frame q's time only after frame q - 1 is released (the gate in
+  // run_lattice, under this mutex), so these frames are not being read now.
+  std::copy(times.begin() + static_cast<std::ptrdiff_t>(from), times.begin() + static_cast<std::ptrdiff_t>(end),
+            frame_times_tu_.begin() + static_cast<std::ptrdiff_t>(from));
+}
+
 std::optional<Snapshot> SnapshotProducer::next() {
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [this] { return !queue_.empty() || done_; });

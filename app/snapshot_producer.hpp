@@ -74,6 +74,12 @@ class SnapshotProducer {
   // Gated producers: every change for frames up to q has been scheduled; the simulation thread may
   // apply frame q's changes and go on to frame q + 1's index. Ungated ones ignore it.
   void open_frame(long long q);
+  // Gated producers with frame times: frames from `from_frame` on move to times[from_frame..] (a
+  // time-scale the overlay changed while frame from_frame - 2 was drawn, effective from frame
+  // from_frame - 1 on). Only frames the thread cannot have looked at yet may move: from_frame - 1
+  // must not be released (std::logic_error otherwise); times must keep the frames non-decreasing
+  // (std::invalid_argument). Entries past the last frame are ignored.
+  void retime(long long from_frame, const std::vector<double>& times);
 
  private:
   void produce();

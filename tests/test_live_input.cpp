@@ -1,10 +1,13 @@
-// The live input channel's decoding (app/live_input.hpp): every event kind, its round trip through
-// encode_input, malformed lines and the size limits, which must reject a whole body.
+// The live input channel's decoding (app/live_input.hpp, through the replay parser's input
+// statements): every event kind, its round trip through the recorder's input_statement, malformed
+// lines and the size limits, which must reject a whole body.
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "app/live_input.hpp"
+#include "app/replay_parser.hpp"
+#include "app/replay_recorder.hpp"
 
 namespace ff {
 namespace {
@@ -18,11 +21,11 @@ bool same_event(const InputEvent& a, const InputEvent& b) {
          a.text == b.text;
 }
 
-// Decodes `line` and checks it against `expected`, then that encode_input writes a line that
+// Decodes `line` and checks it against `expected`, then that input_statement writes a line that
 // decodes to the same event (the recorder's round trip).
 bool decodes_to(const std::string& line, const InputEvent& expected) {
   const InputEvent e = decode_input_line(line);
-  return same_event(e, expected) && same_event(decode_input_line(encode_input(e)), expected);
+  return same_event(e, expected) && same_event(decode_input_line(input_statement(e)), expected);
 }
 
 TEST(LiveInput, EveryEventKindDecodesAndRoundTrips) {
@@ -39,10 +42,13 @@ TEST(LiveInput, EveryEventKindDecodesAndRoundTrips) {
   EXPECT_TRUE(decodes_to("key press keypad_enter", InputEvent::key_down(OverlayKey::keypad_enter)));
   EXPECT_TRUE(decodes_to("text \"1e-6\"", InputEvent::typed("1e-6")));
   EXPECT_TRUE(decodes_to("text \"\xce\xb5 \xe2\x86\x92\"", InputEvent::typed("\xce\xb5 \xe2\x86\x92")));  // "ε →"
-  // Every key name reads back as itself.
+  EXPECT_TRUE(decodes_to("key press page_up", InputEvent::key_down(OverlayKey::page_up)));
+  EXPECT_TRUE(decodes_to("text \"a\\\"b\\\\\"", InputEvent::typed("a\"b\\")));  // escapes as in replay files
+  EXPECT_TRUE(decodes_to("mouse\tmove 1 2  # a comment", InputEvent::move(1, 2)));   // the replay syntax: tabs, comments
+  // Every key name (the replay parser's, the page's spelling) reads back as itself.
   for (int k = 0; k <= static_cast<int>(OverlayKey::super); ++k) {
     const auto key = static_cast<OverlayKey>(k);
-    EXPECT_EQ(parse_key(key_name(key)), key) << key_name(key);
+    EXPECT_TRUE(decodes_to("key press " + replay_key_name(key), InputEvent::key_down(key))) << replay_key_name(key);
   }
 }
 
@@ -59,9 +65,9 @@ TEST(LiveInput, MalformedLinesAreRejected) {
            "mouse move nan 0", "mouse move inf 0", "mouse move 0x10 0", "mouse move 1,5 0", "mouse move 200000 0",
            "mouse press", "mouse press thumb", "mouse push left", "mouse press left now", "wheel", "wheel a",
            "wheel 1 2 3", "wheel 101", "key press", "key press f1", "key hold tab", "key press TAB", "text",
-           "text 1e-6", "text \"\"", "text \"abc", "text \"a\"b", "text \"a\" \"b\"", "text \"a\\\"", "text \"tab\there\"",
+           "text 1e-6", "text \"\"", "text \"abc", "text \"a\"b", "text \"a\" \"b\"", "text \"a\\\"", "text \"a\\b\"", "text \"tab\there\"",
            "text \"\x01\"", "text \"\xff\"", "text \"\xc0\xaf\"", "text \"\xed\xa0\x80\"", "text \"\xe2\x82\"",
-           "Mouse move 1 2", "click \"Epsilon\"", "mouse\tmove 1 2"}) {
+           "Mouse move 1 2", "click \"Epsilon\"", "set thrust.epsilon 1", "key press page-up"}) {
     EXPECT_THROW(decode_input_line(bad), InputDecodeError) << "accepted: " << bad;
   }
 }
@@ -97,12 +103,6 @@ TEST(LiveInput, SizeLimitsAreEnforced) {
   EXPECT_THROW(decode_input_line("text \"" + std::string(kMaxInputTextBytes + 1, 'a') + "\""), InputDecodeError);
   EXPECT_NO_THROW(decode_input_line("mouse move 100000 -100000"));
   EXPECT_NO_THROW(decode_input_line("wheel -100 100"));
-}
-
-TEST(LiveInput, EncodeRefusesWhatCannotBeDecoded) {
-  EXPECT_THROW(encode_input(InputEvent::typed("a\"b")), std::invalid_argument);
-  EXPECT_THROW(encode_input(InputEvent::typed("")), std::invalid_argument);
-  EXPECT_THROW(encode_input(InputEvent::move(std::numeric_limits<float>::quiet_NaN(), 0)), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,7 +1,6 @@
-// The live simulation thread (app/live_producer.hpp) and the recording (app/live_recorder.hpp):
-// its lattice is SnapshotProducer's, a change lands at a frame boundary that SnapshotProducer can
-// reproduce bit for bit, a time-scale change sets the step from its frame on, and the recording
-// names those frames.
+// The live simulation thread (app/live_producer.hpp): its lattice is SnapshotProducer's, a change
+// lands at a frame boundary that SnapshotProducer can reproduce bit for bit, and a time-scale
+// change sets the step from its frame on.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +10,6 @@
 #include <vector>
 
 #include "app/live_producer.hpp"
-#include "app/live_recorder.hpp"
 #include "app/render_pipeline.hpp"
 #include "app/scenario.hpp"
 #include "app/scenario_setup.hpp"
@@ -132,27 +130,6 @@ TEST(LiveProducer, RejectsBadChangesBeforeScheduling) {
   EXPECT_THROW(p.submit(1, {bad, std::nullopt}), std::invalid_argument);
   EXPECT_THROW(p.submit(1, {std::nullopt, 0.0}), std::invalid_argument);
   EXPECT_THROW(LiveProducer(setup, 0.0, kTimeScale), std::invalid_argument);
-}
-
-TEST(LiveRecorder, WritesTheHeaderAndFramesInOrder) {
-  const auto dir = std::filesystem::temp_directory_path();
-  LiveRecorder r(dir / "session.replay", {dir / "scenarios" / "tandem.toml", 640, 360, 30.0, 1.5});
-  r.input(3, render::InputEvent::move(100, 200));
-  r.input(3, render::InputEvent::press(render::MouseButton::left));
-  ParameterChange c = epsilon_change(3.338e-05);
-  c.thrusters.push_back({1, false});
-  c.gravity = GravityKind::point;
-  r.applied(5, {c, 86400.0});  // reported before frame 4's input: written after it
-  r.input(4, render::InputEvent::release(render::MouseButton::left));
-  r.applied(99, {std::nullopt, 10.0});  // past the end: not written
-  EXPECT_EQ(r.text(10),
-            "# formflight live recording\n"
-            "scenario \"scenarios/tandem.toml\"\n"
-            "size 640x360\nfps 30\noverlay on\ntime-per-frame 1.5tu\nframes 10\n"
-            "@frame 3\nmouse move 100 200\nmouse press left\n"
-            "@frame 4\nmouse release left\n"
-            "@frame 5\napplied thrust.epsilon 3.338e-05\napplied thrust.power 1\napplied thruster.2 off\n"
-            "applied gravity point\napplied time-scale 86400\n");
 }
 
 }  // namespace

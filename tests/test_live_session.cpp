@@ -1,133 +1,169 @@
 // A whole live session (app/live_session.hpp) off screen, driven through its inbox as the server
-// would: a drag of the "Epsilon" slider changes the simulation, the recording names the frame at
-// which the change was applied, and re-running the simulation with the recording's `applied` lines
-// at those frames reproduces the session's per-frame sim hashes bit for bit (what
-// `formflight replay` of the recording must do).
+// would: drags of the "Epsilon" and "Time-scale" sliders change the simulation, and
+// `formflight replay` of the session's recording (the replay runner) reproduces the session's
+// per-frame sim and image hashes bit for bit (docs/REPLAY.md, "Recordings"). A recording with one
+// applied value changed must be reported as diverged, and one with the change a frame late must
+// not reproduce the hashes.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
 #include <atomic>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "app/live_producer.hpp"
 #include "app/live_session.hpp"
-#include "app/scenario.hpp"
-#include "app/scenario_setup.hpp"
+#include "app/replay_parser.hpp"
+#include "app/replay_runner.hpp"
+#include "app/replay_timeline.hpp"
 #include "app/state_hash.hpp"
 #include "sim/units.hpp"
 
 namespace ff {
 namespace {
 
+namespace fs = std::filesystem;
+
 constexpr double kFps = 30.0;
 const double kTimeScale = kFps * units::time_unit_s;  // 1 tu per frame: cheap frames
 constexpr long long kFrames = 45;
 
-std::filesystem::path asset(const std::string& name) { return std::filesystem::path(FORMFLIGHT_ASSET_DIR) / name; }
+fs::path asset(const std::string& name) { return fs::path(FORMFLIGHT_ASSET_DIR) / name; }
 
-std::string read_text(const std::filesystem::path& path) {
+std::string read_text(const fs::path& path) {
   std::ifstream in(path);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
 }
 
-// The recording's applied lines as changes by frame (thrust laws and time-scales: what this test drags).
-std::map<long long, LiveChange> applied_changes(const std::string& recording) {
-  std::map<long long, LiveChange> changes;
-  std::istringstream in(recording);
-  long long frame = -1;
-  double epsilon = 0.0;
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind("@frame ", 0) == 0) frame = std::stoll(line.substr(7));
-    else if (line.rfind("applied thrust.epsilon ", 0) == 0) epsilon = std::stod(line.substr(23));
-    else if (line.rfind("applied thrust.power ", 0) == 0)
-      changes[frame].parameters.emplace().thrust_terms = std::vector<PowerTerm>{{std::stod(line.substr(21)), epsilon}};
-    else if (line.rfind("applied time-scale ", 0) == 0) changes[frame].time_scale = std::stod(line.substr(19));
-  }
-  return changes;
-}
+void write_text(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
 
-std::vector<std::string> sim_hashes(const std::string& log) {
+// The hash log's per-frame "sim H image H" pairs, in frame order.
+std::vector<std::string> logged_hashes(const std::string& log) {
   std::vector<std::string> hashes;
   std::istringstream in(log);
   for (std::string line; std::getline(in, line);)
-    if (line.rfind("frame ", 0) == 0) hashes.push_back(line.substr(line.find(" sim ") + 5, 16));
+    if (line.rfind("frame ", 0) == 0) hashes.push_back(line.substr(line.find(" sim ") + 1));
   return hashes;
 }
 
-// Re-runs the simulation with `changes` submitted as the session does (while frame m - 1 is drawn)
-// and compares each frame's sim hash with `expected`.
-bool reproduces(const SimulationSetup& setup, const std::map<long long, LiveChange>& changes,
-                const std::vector<std::string>& expected) {
-  LiveProducer p(setup, kFps, kTimeScale);
-  for (long long q = 0; q < static_cast<long long>(expected.size()); ++q) {
-    const auto f = p.next();
-    if (!f || hash_hex(state_hash(f->snapshot)) != expected[q]) return false;
-    if (const auto it = changes.find(q + 1); it != changes.end() && p.submit(q + 1, it->second) != q + 1) return false;
-    p.finish_frame(q);
-  }
-  return true;
+// Replays `recording` headless and returns its per-frame "sim H image H" (as --hash prints them).
+std::vector<std::string> replayed_hashes(const fs::path& recording, const fs::path& out) {
+  const ReplayTimeline timeline = resolve_replay(parse_replay_file(recording), asset(""));
+  ReplayRunOptions o;
+  o.out = out;
+  o.quiet = true;
+  o.force = true;
+  const ReplayResult result = run_replay(timeline, o);
+  std::vector<std::string> hashes;
+  for (const ReplayFrameHash& f : result.frames) hashes.push_back("sim " + hash_hex(f.sim) + " image " + hash_hex(f.image));
+  return hashes;
 }
 
-TEST(LiveSession, RecordingReproducesTheSessionsSimulation) {
-  const auto dir = std::filesystem::temp_directory_path() / ("formflight_live_session_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  LiveSessionOptions o;
-  o.scenario_path = asset("scenarios/tandem.toml").string();
-  o.size = "640x360";
-  o.fps = kFps;
-  o.time_scale = kTimeScale;
-  o.max_frames = kFrames;
-  o.record = (dir / "session.replay").string();
-  o.hash_log = (dir / "session.hashes").string();
-  LiveSession session(o);
-  session.set_frame_hook([&](const LiveFrame& frame) {
-    if (frame.frame != 2) return;
-    const auto rect = session.widget_rect("Epsilon");
-    ASSERT_TRUE(rect);
-    const float y = rect->centre_y();
-    std::vector<render::InputEvent> drag{render::InputEvent::move(rect->slider_x(0.25), y),
-                                         render::InputEvent::press(render::MouseButton::left)};
-    for (int i = 1; i <= 5; ++i) drag.push_back(render::InputEvent::move(rect->slider_x(0.25 + 0.1 * i), y));
-    drag.push_back(render::InputEvent::release(render::MouseButton::left));
-    EXPECT_EQ(session.inbox().push(std::move(drag)), 1u);
-  });
-  const std::atomic<bool> stop{false};
-  const LiveSessionResult result = session.run(stop);
-  EXPECT_EQ(result.frames, kFrames);
+// The contract: one line per frame of the session, and each equal.
+bool same_hashes(const std::vector<std::string>& session, const std::vector<std::string>& replay) {
+  return session.size() == static_cast<std::size_t>(kFrames) && session == replay;
+}
 
-  const std::string recording = read_text(o.record);
-  const auto changes = applied_changes(recording);
-  ASSERT_EQ(changes.size(), 1u) << recording;
-  const auto& [frame, change] = *changes.begin();
+// A slider drag as a person makes it: press at fraction `from` of the track, `steps` moves, release.
+std::vector<render::InputEvent> drag(const render::WidgetRect& rect, double from, double to, int steps) {
+  const float y = rect.centre_y();
+  std::vector<render::InputEvent> events{render::InputEvent::move(rect.slider_x(from), y),
+                                         render::InputEvent::press(render::MouseButton::left)};
+  for (int i = 1; i <= steps; ++i) events.push_back(render::InputEvent::move(rect.slider_x(from + (to - from) * i / steps), y));
+  events.push_back(render::InputEvent::release(render::MouseButton::left));
+  return events;
+}
+
+class LiveRecordingReplay : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / ("formflight_live_session_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    LiveSessionOptions o;
+    o.scenario_path = asset("scenarios/tandem.toml").string();
+    o.size = "640x360";
+    o.fps = kFps;
+    o.time_scale = kTimeScale;
+    o.max_frames = kFrames;
+    o.record = (dir_ / "session.replay").string();
+    o.hash_log = (dir_ / "session.hashes").string();
+    LiveSession session(o);
+    session.set_frame_hook([&](const LiveFrame& frame) {
+      // Epsilon from 25 % to 75 % of its track; later the time-scale from 10^4.4 down to 10^4.0.
+      const char* widget = frame.frame == 2 ? "Epsilon" : frame.frame == 20 ? "Time-scale" : nullptr;
+      if (!widget) return;
+      const auto rect = session.widget_rect(widget);
+      ASSERT_TRUE(rect) << widget;
+      EXPECT_EQ(session.inbox().push(frame.frame == 2 ? drag(*rect, 0.25, 0.75, 5) : drag(*rect, 0.55, 0.5, 3)), 1u);
+    });
+    const std::atomic<bool> stop{false};
+    frames_ = session.run(stop).frames;
+    recording_ = read_text(o.record);
+    session_hashes_ = logged_hashes(read_text(o.hash_log));
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+
+  static inline fs::path dir_;
+  static inline long long frames_ = 0;
+  static inline std::string recording_;
+  static inline std::vector<std::string> session_hashes_;
+};
+
+TEST_F(LiveRecordingReplay, RecordingHoldsTheChangesInTheInputFrame) {
+  EXPECT_EQ(frames_, kFrames);
+  // The release of the Epsilon slider and the change it made share frame q's block (applied at q + 1).
+  const auto release = recording_.find("mouse release left\napplied thrust.epsilon ");
+  ASSERT_NE(release, std::string::npos) << recording_;
   // The slider's value at 75 % of its log track 1e-9..1e-3, to its pixel resolution (one pixel of
   // the track is a few percent of a decade at 640x360).
-  const double epsilon = change.parameters->thrust_terms->front().coefficient;
-  EXPECT_NEAR(std::log10(epsilon), -9.0 + 0.75 * 6.0, 0.05) << recording;
-  // Applied at the start of the frame after the one whose input released the slider.
-  EXPECT_NE(recording.find("@frame " + std::to_string(frame - 1) + "\nmouse release left\n@frame " +
-                           std::to_string(frame) + "\napplied thrust.epsilon"),
-            std::string::npos)
-      << recording;
+  const double epsilon = std::stod(recording_.substr(release + 42));
+  EXPECT_NEAR(std::log10(epsilon), -9.0 + 0.75 * 6.0, 0.05) << recording_;
+  EXPECT_NE(recording_.find("applied time-scale "), std::string::npos) << recording_;
+  EXPECT_NE(recording_.find("frames 45\n"), std::string::npos) << recording_;
+}
 
-  const std::vector<std::string> hashes = sim_hashes(read_text(o.hash_log));
-  ASSERT_EQ(static_cast<long long>(hashes.size()), kFrames);
-  const SimulationSetup setup = simulation_setup(load_scenario(o.scenario_path, asset("")));
-  EXPECT_TRUE(reproduces(setup, changes, hashes));
-  // The check is live: the same change one frame later does not reproduce the session.
-  std::map<long long, LiveChange> late;
-  late[frame + 1] = change;
-  EXPECT_FALSE(reproduces(setup, late, hashes));
-  std::filesystem::remove_all(dir);
+TEST_F(LiveRecordingReplay, ReplayGivesTheSessionsHashes) {
+  const std::vector<std::string> replay = replayed_hashes(dir_ / "session.replay", dir_ / "replay");
+  EXPECT_TRUE(same_hashes(session_hashes_, replay)) << recording_;
+  // The sim hashes move: the changes took effect (a frozen or unchanged run would not test much).
+  EXPECT_NE(session_hashes_.front(), session_hashes_.back());
+}
+
+// Designed to fail: a recording whose applied epsilon differs from what its input makes diverges.
+TEST_F(LiveRecordingReplay, AChangedAppliedValueDiverges) {
+  std::string perturbed = recording_;
+  const auto at = perturbed.find("applied thrust.epsilon ") + 23;
+  perturbed.replace(at, perturbed.find('\n', at) - at, "2e-05");
+  write_text(dir_ / "perturbed.replay", perturbed);
+  EXPECT_THROW(replayed_hashes(dir_ / "perturbed.replay", dir_ / "perturbed"), ReplayDiverged);
+}
+
+// Designed to fail: the same change one frame late is accepted by the matching (a later block) but
+// gives other hashes, which the comparison rejects.
+TEST_F(LiveRecordingReplay, AChangeOneFrameLateDoesNotReproduce) {
+  std::string late = recording_;
+  const auto line_start = late.find("applied thrust.epsilon ");
+  const auto line_end = late.find('\n', line_start) + 1;
+  const std::string line = late.substr(line_start, line_end - line_start);
+  late.erase(line_start, line_end - line_start);
+  // The block after it: the next "@frame" line, which must name the next frame for the test to mean "late".
+  const auto block = late.find("@frame ", line_start);
+  ASSERT_NE(block, std::string::npos);
+  const long long released = std::stoll(late.substr(late.rfind("@frame ", line_start) + 7));
+  const long long next = std::stoll(late.substr(block + 7));
+  if (next == released + 1) {
+    late.insert(late.find('\n', block) + 1, line);
+  } else {
+    late.insert(block, "@frame " + std::to_string(released + 1) + "\n" + line);
+  }
+  write_text(dir_ / "late.replay", late);
+  EXPECT_FALSE(same_hashes(session_hashes_, replayed_hashes(dir_ / "late.replay", dir_ / "late")));
 }
 
 }  // namespace

@@ -62,7 +62,7 @@ TEST(ReplayParser, EveryStatement) {
                            "wheel -1\n"
                            "wheel 1 2\n"
                            "key press tab\n"
-                           "key release keypad-enter\n"
+                           "key release keypad_enter\n"
                            "text \"1e-6\"\n"
                            "click \"Thrusters/Satellite 1\"\n"
                            "drag \"Epsilon\" 0.25 0.75 over 10 frames\n"

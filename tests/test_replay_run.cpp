@@ -72,6 +72,26 @@ TEST_F(ReplayRun, DragOnEpsilonChangesEpsilonByThePredictedAmount) {
   EXPECT_NE(r.frames[q + 2].sim, none.frames[q + 2].sim);
 }
 
+// The Time-scale slider is a parameter: every frame q it moves in acts as `set time-scale` at q + 1
+// (the step from frame q + 1 on), as in live mode. The scripted equivalent gives the same frames' times
+// and states; the run without the drag does not (the check is live).
+TEST_F(ReplayRun, DragOnTimeScaleActsAsASetAtTheNextFrame) {
+  const ReplayResult r = run(tandem_header(16) + "@frame 2\ndrag \"Time-scale\" 0.5 0.45 over 3 frames\n");
+  std::string sets;
+  for (const std::string& line : r.overlay_applied) {
+    long long q = 0;
+    char v[64];
+    if (std::sscanf(line.c_str(), "frame %lld: applied time-scale %63s", &q, v) == 2)
+      sets += "@frame " + std::to_string(q + 1) + "\nset time-scale " + v + "\n";
+  }
+  ASSERT_FALSE(sets.empty()) << "the drag changed nothing";
+  std::printf("time-scale drag as sets:\n%s", sets.c_str());
+  const ReplayResult same = run(tandem_header(16) + sets, "set");
+  EXPECT_EQ(sim_hashes(r), sim_hashes(same));
+  const ReplayResult none = run(tandem_header(16), "none");
+  EXPECT_NE(sim_hashes(r), sim_hashes(none));
+}
+
 TEST_F(ReplayRun, ClickTogglesAThruster) {
   const ReplayResult r = run(tandem_header(10) + "@frame 1\nclick \"Thrusters/Satellite 1\"\n@frame 5\nclick \"Thrusters/Satellite 1\"\n");
   ASSERT_EQ(r.overlay_applied.size(), 2u);

@@ -10,7 +10,10 @@ WebDriver HTTP API (python3 standard library only).
    frames after the drag differ from the one before, and that the page shows newer frames.
 5. Stops formflight with SIGINT and checks the recording (input events, an `applied thrust.epsilon`
    line) and the hash log (one line per frame and a final line) were written.
-6. Starts formflight on a non-loopback bind and checks that requests without the printed token get
+6. Replays the recording with `formflight replay session.replay --out DIR --hash` and checks that
+   its per-frame sim hashes, and its image hashes (same size, same renderer), equal the session's
+   hash log, and its final line too (docs/REPLAY.md "Recordings": the recording contract).
+7. Starts formflight on a non-loopback bind and checks that requests without the printed token get
    403 and with it 200.
 Exit status 0 when every check passed. --out DIR keeps session.replay and hashes.txt there.
 """
@@ -195,6 +198,39 @@ def browser_session(args, out):
     assert len(lines) == frames + 1, (len(lines), frames)
     print("recording: %d frames, %d applied lines; hash log: %d lines" %
           (frames, len(re.findall("^applied", text, re.M)), len(lines)))
+    replay_and_compare(args, replay, lines, os.path.join(out, "replay"))
+
+
+def hash_table(lines):
+    """{frame: (sim, image)} and the final sim hash of `frame N sim H image H` / `final sim H` lines."""
+    frames, final = {}, None
+    for line in lines:
+        m = re.fullmatch(r"frame (\d+) sim ([0-9a-f]{16}) image ([0-9a-f]{16})", line)
+        if m:
+            frames[int(m.group(1))] = (m.group(2), m.group(3))
+        m = re.fullmatch(r"final sim ([0-9a-f]{16})", line)
+        if m:
+            final = m.group(1)
+    return frames, final
+
+
+def replay_and_compare(args, replay, session_lines, out):
+    started = time.time()
+    run = subprocess.run([args.formflight, "replay", replay, "--out", out, "--hash", "--quiet"],
+                         capture_output=True, text=True, timeout=900)
+    assert run.returncode == 0, "formflight replay exited with %d: %s" % (run.returncode, run.stderr)
+    session, session_final = hash_table(session_lines)
+    replayed, replayed_final = hash_table(run.stdout.splitlines())
+    assert sorted(session) == list(range(len(session))) and sorted(replayed) == sorted(session), \
+        (len(session), len(replayed))
+    sim_diff = [q for q in session if session[q][0] != replayed[q][0]]
+    image_diff = [q for q in session if session[q][1] != replayed[q][1]]
+    print("replay of the recording (%.1f s): %d frames compared, sim hashes differ in %d, image hashes in %d; "
+          "final sim %s" % (time.time() - started, len(session), len(sim_diff), len(image_diff),
+                            "equal" if session_final == replayed_final else "differs"))
+    assert not sim_diff, "sim hashes differ from frame %d on" % sim_diff[0]
+    assert session_final == replayed_final, (session_final, replayed_final)
+    assert not image_diff, "image hashes differ from frame %d on" % image_diff[0]
 
 
 def token_check(args):
