@@ -122,7 +122,8 @@ bool RenderPipeline::advance_to_frame(Snapshot& frame) {
       StageTimer timer(stats_.push_s);
       renderer_.push(*snapshot);
     }
-    if (stats_.snapshots++ % options_.snapshots_per_frame == 0) {
+    const long long k = stats_.snapshots++;
+    if (options_.is_frame ? options_.is_frame(k) : k % options_.snapshots_per_frame == 0) {
       frame = std::move(*snapshot);
       return true;
     }

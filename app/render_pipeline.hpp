@@ -78,6 +78,9 @@ struct PipelineOptions {
   // Every snapshots_per_frame-th snapshot (the first one included) becomes a frame; the others
   // only extend the trails. >= 1.
   long long snapshots_per_frame = 1;
+  // When set, instead: whether snapshot k (0-based, in order) is a frame (a replay's snapshot
+  // counts per frame follow its time-scale: SnapshotProducer::is_frame_index).
+  std::function<bool(long long)> is_frame;
   // Frames in flight between the GL thread and the encoder, >= 1. Four absorb the jitter of a
   // shared machine; each costs width * height * 4 bytes (3.7 MB at 1280x720).
   std::size_t frame_buffers = 4;

@@ -213,11 +213,12 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
     for (const ReplayStatement& s : f.statements)
       if (s.kind == Kind::snapshot) snapshots[q].push_back(snapshot_folder(o.out) / (s.text + ".png"));
 
-  long long sub = 1;
-  for (std::size_t q = 0; q + 1 < tl.frame_times_tu.size(); ++q) {
-    const double dt = tl.frame_times_tu[q + 1] - tl.frame_times_tu[q];
-    if (dt > 0.0) sub = std::max(sub, trail_snapshots_per_frame(tl.setup.initial, dt));
-  }
+  // Trail snapshots per frame: as live mode, from the time per frame in force (a pause keeps it).
+  const auto trail_counts = [&](const std::vector<double>& rates_tu) {
+    std::vector<long long> counts;
+    for (long long q = 0; q < tl.frames; ++q) counts.push_back(trail_snapshots_per_frame(tl.setup.initial, rates_tu[q]));
+    return counts;
+  };
 
   use_render_thread_defaults();
   auto context = render::make_gl_context(render::parse_gl_backend(o.gl), view.width_px, view.height_px);
@@ -272,7 +273,7 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
 
   std::vector<ScheduledChange> first;
   if (ParameterChange c = script_changes(0, {}); !c.empty()) first.push_back({0, std::move(c)});
-  SnapshotProducer producer(tl.setup, tl.frame_times_tu, sub, 256, first, true);
+  SnapshotProducer producer(tl.setup, tl.frame_times_tu, trail_counts(tl.clock.rates()), 256, first, true);
   producer.open_frame(0);
 
   // Recordings: the overlay's recorded changes in frame order, matched against what the overlay
@@ -322,7 +323,8 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
         clock.set_time_scale(q + 1, *new_scale);
         clock.compute();
         scales.assign(clock.scales().begin(), clock.scales().begin() + tl.frames);
-        if (q + 2 < tl.frames) producer.retime(q + 2, clock.times());
+        if (q + 2 < tl.frames)
+          producer.retime(q + 2, {clock.times().begin(), clock.times().begin() + tl.frames}, trail_counts(clock.rates()));
       }
     }
     if (tl.recording) {
@@ -346,7 +348,7 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
   };
 
   PipelineOptions pipeline_options;
-  pipeline_options.snapshots_per_frame = sub;
+  pipeline_options.is_frame = [&producer](long long k) { return producer.is_frame_index(k); };
   pipeline_options.sequential = o.sequential;
   pipeline_options.video = video;
   RenderPipeline pipeline(producer, renderer, tap, pipeline_options);

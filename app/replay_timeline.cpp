@@ -17,6 +17,7 @@ void ReplayFrameClock::set_time_scale(long long q, double seconds_per_second) {
 void ReplayFrameClock::compute() {
   times_.assign(static_cast<std::size_t>(frames_), 0.0);
   scales_.assign(static_cast<std::size_t>(frames_), 0.0);
+  rates_.assign(static_cast<std::size_t>(frames_), 0.0);
   double rate_tu = initial_tu_, anchor_t_tu = 0.0, scale = initial_tu_ * fps_ * units::time_unit_s;
   bool paused = false;
   long long anchor = 0;
@@ -35,6 +36,7 @@ void ReplayFrameClock::compute() {
       anchor_t_tu = times_[i];
     }
     scales_[i] = scale;
+    rates_[i] = rate_tu;
   }
 }
 

@@ -39,6 +39,7 @@ class ReplayFrameClock {
 
   const std::vector<double>& times() const { return times_; }    // per frame, tu
   const std::vector<double>& scales() const { return scales_; }  // per frame, the S in force
+  const std::vector<double>& rates() const { return rates_; }    // per frame, the tu per frame in force (pauses aside)
 
  private:
   struct Change {
@@ -50,7 +51,7 @@ class ReplayFrameClock {
   int fps_ = 30;
   double initial_tu_ = 1.0;
   std::map<long long, std::vector<Change>> changes_;
-  std::vector<double> times_, scales_;
+  std::vector<double> times_, scales_, rates_;
 };
 
 struct ReplayFrame {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <tuple>
+#include <utility>
 
 #include "app/run_statistics.hpp"
 #include "sim/earth_rotation.hpp"
@@ -32,11 +34,13 @@ const std::vector<double>& checked_times(const std::vector<double>& t) {
 
 }  // namespace
 
-SnapshotProducer::SnapshotProducer(const SimulationSetup& setup, std::vector<double> frame_times_tu, long long per_frame,
+SnapshotProducer::SnapshotProducer(const SimulationSetup& setup, std::vector<double> frame_times_tu, std::vector<long long> per_frame,
                                    std::size_t capacity, const std::vector<ScheduledChange>& schedule, bool gated)
-    : setup_(setup), sim_(setup), frame_tu_(0.0), frame_times_tu_(checked_times(frame_times_tu)),
-      per_frame_(std::max<long long>(per_frame, 1)), frames_(static_cast<long long>(frame_times_tu_.size())),
-      gated_(gated), capacity_(std::max<std::size_t>(capacity, 1)) {
+    : setup_(setup), sim_(setup), frame_tu_(0.0), frame_times_tu_(checked_times(frame_times_tu)), per_frame_(1),
+      frames_(static_cast<long long>(frame_times_tu_.size())), gated_(gated), capacity_(std::max<std::size_t>(capacity, 1)) {
+  if (per_frame.size() != frame_times_tu_.size()) throw std::invalid_argument("snapshot producer: one snapshot count per frame");
+  first_index_.assign(per_frame.size() + 1, 0);
+  for (std::size_t q = 0; q < per_frame.size(); ++q) first_index_[q + 1] = first_index_[q] + std::max<long long>(per_frame[q], 1);
   for (const ScheduledChange& s : schedule) this->schedule(s.index, s.change);
   thread_ = std::thread([this] { produce(); });
 }
@@ -86,16 +90,20 @@ void SnapshotProducer::run_lattice() {
   // same models as the forces (uniform rotation from the epoch angle, ERFA's Sun).
   const EarthRotation earth(setup_.gravity.epoch, true);
   const ChebyshevEphemeris sun(Body::sun, setup_.gravity.epoch);
-  const long long last = (frames_ - 1) * per_frame_;
-  for (long long k = 0; k <= last; ++k) {
-    const RunStatus status = sim_.advance_to(lattice_time(k));
+  for (long long k = 0;; ++k) {
+    double t_tu = 0.0;
+    long long q = 0, i = 0;
+    {
+      std::lock_guard lock(mutex_);  // retime() may move later frames meanwhile
+      if (k > last_index()) break;
+      std::tie(q, i) = frame_of(k);
+      t_tu = lattice_time(k);
+    }
+    const RunStatus status = sim_.advance_to(t_tu);
     std::vector<ParameterChange> changes;
     {
       std::unique_lock lock(mutex_);
-      if (gated_ && k % per_frame_ == 0) {
-        const long long q = k / per_frame_;
-        changed_.wait(lock, [&] { return stop_ || opened_ >= q; });
-      }
+      if (gated_ && i == 0) changed_.wait(lock, [&] { return stop_ || opened_ >= q; });
       if (stop_) return;
       passed_ = k + 1;  // from here on, changes go to later indices
       const auto [first, end] = scheduled_.equal_range(k);
@@ -121,8 +129,30 @@ void SnapshotProducer::run_lattice() {
   }
 }
 
+std::pair<long long, long long> SnapshotProducer::frame_of(long long k) const {
+  if (first_index_.empty()) return {k / per_frame_, k % per_frame_};
+  const auto it = std::upper_bound(first_index_.begin(), first_index_.end(), k) - 1;
+  return {it - first_index_.begin(), k - *it};
+}
+
+long long SnapshotProducer::last_index() const {
+  return first_index_.empty() ? (frames_ - 1) * per_frame_ : first_index_[static_cast<std::size_t>(frames_ - 1)];
+}
+
+long long SnapshotProducer::frame_index(long long q) const {
+  if (first_index_.empty()) return q * per_frame_;
+  std::lock_guard lock(mutex_);
+  return first_index_.at(static_cast<std::size_t>(q));
+}
+
+bool SnapshotProducer::is_frame_index(long long k) const {
+  if (first_index_.empty()) return k % per_frame_ == 0;
+  std::lock_guard lock(mutex_);
+  return std::binary_search(first_index_.begin(), first_index_.end(), k);
+}
+
 double SnapshotProducer::lattice_time(long long k) const {
-  const long long q = k / per_frame_, i = k % per_frame_;
+  const auto [q, i] = frame_of(k);
   if (frame_times_tu_.empty()) {
     const double sub_tu = frame_tu_ / static_cast<double>(per_frame_);
     return static_cast<double>(q) * frame_tu_ + static_cast<double>(i) * sub_tu;
@@ -130,7 +160,8 @@ double SnapshotProducer::lattice_time(long long k) const {
   const double t0 = frame_times_tu_[static_cast<std::size_t>(q)];
   if (i == 0) return t0;
   const double t1 = frame_times_tu_[static_cast<std::size_t>(q + 1)];
-  return t0 + static_cast<double>(i) * ((t1 - t0) / static_cast<double>(per_frame_));
+  const long long per_frame = first_index_[static_cast<std::size_t>(q + 1)] - first_index_[static_cast<std::size_t>(q)];
+  return t0 + static_cast<double>(i) * ((t1 - t0) / static_cast<double>(per_frame));
 }
 
 void SnapshotProducer::open_frame(long long q) {
@@ -141,19 +172,20 @@ void SnapshotProducer::open_frame(long long q) {
   changed_.notify_all();
 }
 
-void SnapshotProducer::retime(long long from_frame, const std::vector<double>& times) {
+void SnapshotProducer::retime(long long from_frame, const std::vector<double>& times, const std::vector<long long>& per_frame) {
   std::lock_guard lock(mutex_);
   if (!gated_ || frame_times_tu_.empty() || from_frame < 1 || from_frame - 1 <= opened_)
     throw std::logic_error("snapshot producer: frame " + std::to_string(from_frame) + " can no longer be moved");
+  if (times.size() != frame_times_tu_.size() || per_frame.size() != frame_times_tu_.size())
+    throw std::invalid_argument("snapshot producer: retime needs one time and one snapshot count per frame");
   const auto from = static_cast<std::size_t>(from_frame);
-  const std::size_t end = std::min(frame_times_tu_.size(), times.size());
-  for (std::size_t q = from; q < end; ++q)
+  for (std::size_t q = from; q < times.size(); ++q)
     if (!std::isfinite(times[q]) || times[q] < (q == from ? frame_times_tu_[q - 1] : times[q - 1]))
       throw std::invalid_argument("snapshot producer: frame times must be finite and non-decreasing (frame " + std::to_string(q) + ")");
-  // The simulation thread reads frame q's time only after frame q - 1 is released (the gate in
-  // run_lattice, under this mutex), so these frames are not being read now.
-  std::copy(times.begin() + static_cast<std::ptrdiff_t>(from), times.begin() + static_cast<std::ptrdiff_t>(end),
-            frame_times_tu_.begin() + static_cast<std::ptrdiff_t>(from));
+  // The simulation thread reads lattice times under this mutex, and frame from_frame - 1's
+  // trail only after that frame is released, so nothing it has used moves.
+  std::copy(times.begin() + static_cast<std::ptrdiff_t>(from), times.end(), frame_times_tu_.begin() + static_cast<std::ptrdiff_t>(from));
+  for (std::size_t q = from - 1; q < per_frame.size(); ++q) first_index_[q + 1] = first_index_[q] + std::max<long long>(per_frame[q], 1);
 }
 
 std::optional<Snapshot> SnapshotProducer::next() {

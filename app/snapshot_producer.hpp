@@ -17,6 +17,7 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "sim/simulation.hpp"
@@ -41,11 +42,12 @@ class SnapshotProducer {
                    std::size_t capacity = 256, const std::vector<ScheduledChange>& schedule = {});
   // Frames at the given times instead (a replay's time-scale changes and pauses), non-decreasing
   // and finite, at least one (else std::invalid_argument): frame q at frame_times_tu[q], its
-  // per_frame snapshots evenly between frame_times_tu[q] and frame_times_tu[q + 1] (all at the
-  // same time while paused). `gated`: the simulation thread waits at each frame's index until
+  // per_frame[q] (>= 1; one entry per frame) snapshots evenly between frame_times_tu[q] and
+  // frame_times_tu[q + 1] (all at the same time while paused), so the trail's density can follow
+  // the time-scale as live mode's does. `gated`: the simulation thread waits at each frame's index until
   // open_frame() has released that frame, so changes for frame q + 1 can be scheduled while frame q
   // is drawn (a replay's overlay input), whatever the thread timing.
-  SnapshotProducer(const SimulationSetup& setup, std::vector<double> frame_times_tu, long long per_frame,
+  SnapshotProducer(const SimulationSetup& setup, std::vector<double> frame_times_tu, std::vector<long long> per_frame,
                    std::size_t capacity, const std::vector<ScheduledChange>& schedule, bool gated);
   ~SnapshotProducer();  // stops and joins the thread
   SnapshotProducer(const SnapshotProducer&) = delete;
@@ -70,16 +72,19 @@ class SnapshotProducer {
   // that many snapshots after the frame on screen. Throws std::invalid_argument as schedule().
   long long submit_asap(ParameterChange change);
   // The lattice index of frame q (its first snapshot).
-  long long frame_index(long long q) const { return q * per_frame_; }
+  long long frame_index(long long q) const;
+  // Whether lattice index k is a frame's first snapshot (the others only feed the trails).
+  bool is_frame_index(long long k) const;
   // Gated producers: every change for frames up to q has been scheduled; the simulation thread may
   // apply frame q's changes and go on to frame q + 1's index. Ungated ones ignore it.
   void open_frame(long long q);
-  // Gated producers with frame times: frames from `from_frame` on move to times[from_frame..] (a
-  // time-scale the overlay changed while frame from_frame - 2 was drawn, effective from frame
-  // from_frame - 1 on). Only frames the thread cannot have looked at yet may move: from_frame - 1
-  // must not be released (std::logic_error otherwise); times must keep the frames non-decreasing
-  // (std::invalid_argument). Entries past the last frame are ignored.
-  void retime(long long from_frame, const std::vector<double>& times);
+  // Gated producers with frame times: frames from `from_frame` on move to times[from_frame..], and
+  // the snapshots from frame from_frame - 1 on become per_frame[from_frame - 1..] (a time-scale
+  // the overlay changed while frame from_frame - 2 was drawn, effective from frame from_frame - 1
+  // on). Only frames the thread cannot have looked at yet may move: from_frame - 1 must not be
+  // released (std::logic_error otherwise); times must keep the frames non-decreasing
+  // (std::invalid_argument). Both vectors hold one entry per frame.
+  void retime(long long from_frame, const std::vector<double>& times, const std::vector<long long>& per_frame);
 
  private:
   void produce();
@@ -89,10 +94,14 @@ class SnapshotProducer {
 
   SimulationSetup setup_;
   Simulation sim_;
+  // Under mutex_: lattice index k's frame q and place i in it, and its time.
+  std::pair<long long, long long> frame_of(long long k) const;
   double lattice_time(long long k) const;
+  long long last_index() const;
 
   double frame_tu_;
   std::vector<double> frame_times_tu_;  // empty: frame q at q * frame_tu_
+  std::vector<long long> first_index_;  // with frame times: frame q's first lattice index (and one past the end)
   long long per_frame_, frames_;
   bool gated_ = false;
   long long opened_ = -1;  // gated: the last frame released by open_frame

@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -100,7 +101,7 @@ class LiveRecordingReplay : public ::testing::Test {
       if (!widget) return;
       const auto rect = session.widget_rect(widget);
       ASSERT_TRUE(rect) << widget;
-      EXPECT_EQ(session.inbox().push(frame.frame == 2 ? drag(*rect, 0.25, 0.75, 5) : drag(*rect, 0.55, 0.5, 3)), 1u);
+      EXPECT_GT(session.inbox().push(frame.frame == 2 ? drag(*rect, 0.25, 0.75, 5) : drag(*rect, 0.55, 0.5, 3)), 0u);  // its request number
     });
     const std::atomic<bool> stop{false};
     frames_ = session.run(stop).frames;
@@ -130,7 +131,13 @@ TEST_F(LiveRecordingReplay, RecordingHoldsTheChangesInTheInputFrame) {
 
 TEST_F(LiveRecordingReplay, ReplayGivesTheSessionsHashes) {
   const std::vector<std::string> replay = replayed_hashes(dir_ / "session.replay", dir_ / "replay");
-  EXPECT_TRUE(same_hashes(session_hashes_, replay)) << recording_;
+  std::string first_difference;
+  for (std::size_t q = 0; q < session_hashes_.size() && q < replay.size() && first_difference.empty(); ++q)
+    if (session_hashes_[q] != replay[q])
+      first_difference = "frame " + std::to_string(q) + ": session " + session_hashes_[q] + ", replay " + replay[q];
+  EXPECT_TRUE(same_hashes(session_hashes_, replay)) << first_difference << "\n" << recording_;
+  std::printf("live session %zu frames, replay %zu frames: sim and image hashes %s\n", session_hashes_.size(), replay.size(),
+              session_hashes_ == replay ? "all equal" : "differ");
   // The sim hashes move: the changes took effect (a frozen or unchanged run would not test much).
   EXPECT_NE(session_hashes_.front(), session_hashes_.back());
 }
@@ -155,7 +162,7 @@ TEST_F(LiveRecordingReplay, AChangeOneFrameLateDoesNotReproduce) {
   // The block after it: the next "@frame" line, which must name the next frame for the test to mean "late".
   const auto block = late.find("@frame ", line_start);
   ASSERT_NE(block, std::string::npos);
-  const long long released = std::stoll(late.substr(late.rfind("@frame ", line_start) + 7));
+  const long long released = std::stoll(late.substr(late.rfind("@frame ", line_start - 1) + 7));
   const long long next = std::stoll(late.substr(block + 7));
   if (next == released + 1) {
     late.insert(late.find('\n', block) + 1, line);

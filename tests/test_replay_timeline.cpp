@@ -97,8 +97,8 @@ TEST(ReplayTimeline, GatedProducerTakesNextFrameChangesAfterTheFrameIsSeen) {
   const ReplayTimeline tl = timeline_of(tandem_header(6));
   ParameterChange change;
   change.thrusters.push_back({0, false});
-  SnapshotProducer ahead(tl.setup, tl.frame_times_tu, 3, 256, {{9, change}}, false);
-  SnapshotProducer gated(tl.setup, tl.frame_times_tu, 3, 256, {}, true);
+  SnapshotProducer ahead(tl.setup, tl.frame_times_tu, std::vector<long long>(tl.frame_times_tu.size(), 3), 256, {{9, change}}, false);
+  SnapshotProducer gated(tl.setup, tl.frame_times_tu, std::vector<long long>(tl.frame_times_tu.size(), 3), 256, {}, true);
   gated.open_frame(0);
   std::vector<Snapshot> a, b;
   while (auto s = ahead.next()) a.push_back(*s);
