@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "app/render_pipeline.hpp"
-#include "app/run_statistics.hpp"
+#include "app/snapshot_producer.hpp"
 #include "sim/earth_rotation.hpp"
 #include "sim/ephemeris.hpp"
 #include "sim/units.hpp"
@@ -43,21 +43,9 @@ void LiveProducer::stop() {
   changed_.notify_all();
 }
 
-Snapshot LiveProducer::snapshot_of(const FormationState& state, double time_scale) const {
-  Snapshot s;
-  s.t_tu = state.t_tu;
-  s.epoch = setup_.gravity.epoch;
-  s.r = state.r;
-  s.v = state.v;
-  s.pairs = diagnose(state).pairs;
-  const ThrustConfig& thrust = sim_.thrust();
-  s.thrust_terms = thrust.terms;
-  s.has_thruster = thrust.has_thruster.empty() ? std::vector<bool>(state.size(), true) : thrust.has_thruster;
-  s.gravity = sim_.gravity().kind;
-  s.harmonics_available = !sim_.gravity().field_path.empty();
-  s.thrust_coupling = thrust.coupling;
+Snapshot LiveProducer::snapshot_of(double time_scale) const {
+  Snapshot s = simulation_snapshot(sim_);
   s.time_scale = time_scale;
-  s.force_evaluations = sim_.force_evaluations();
   return s;
 }
 
@@ -114,7 +102,7 @@ void LiveProducer::run_frames() {
         }
       }
     }
-    LiveFrameSnapshots frame{q, std::move(trail), dressed(snapshot_of(sim_.state(), time_scale))};
+    LiveFrameSnapshots frame{q, std::move(trail), dressed(snapshot_of(time_scale))};
     trail.clear();
     {
       std::lock_guard lock(mutex_);  // the gate above keeps at most one frame in the queue
@@ -129,7 +117,7 @@ void LiveProducer::run_frames() {
     const double t_q = base_t + static_cast<double>(q - base_q) * dt, sub_tu = dt / static_cast<double>(per_frame);
     for (long long i = 1; i < per_frame; ++i) {
       if (sim_.advance_to(t_q + static_cast<double>(i) * sub_tu) != RunStatus::ok) break;
-      trail.push_back(dressed(snapshot_of(sim_.state(), time_scale)));
+      trail.push_back(dressed(snapshot_of(time_scale)));
     }
   }
 }

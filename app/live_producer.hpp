@@ -74,7 +74,7 @@ class LiveProducer {
  private:
   void produce();
   void run_frames();
-  Snapshot snapshot_of(const FormationState& state, double time_scale) const;
+  Snapshot snapshot_of(double time_scale) const;  // the current state, with the time-scale in force
 
   SimulationSetup setup_;
   Simulation sim_;

@@ -54,20 +54,21 @@ SnapshotProducer::~SnapshotProducer() {
   thread_.join();
 }
 
-Snapshot SnapshotProducer::snapshot_of(const FormationState& state) const {
+Snapshot simulation_snapshot(const Simulation& sim) {
+  const FormationState& state = sim.state();
   Snapshot s;
   s.t_tu = state.t_tu;
-  s.epoch = setup_.gravity.epoch;
+  s.epoch = sim.gravity().epoch;
   s.r = state.r;
   s.v = state.v;
   s.pairs = diagnose(state).pairs;
-  const ThrustConfig& thrust = sim_.thrust();
+  const ThrustConfig& thrust = sim.thrust();
   s.thrust_terms = thrust.terms;
   s.has_thruster = thrust.has_thruster.empty() ? std::vector<bool>(state.size(), true) : thrust.has_thruster;
-  s.gravity = sim_.gravity().kind;
-  s.harmonics_available = !sim_.gravity().field_path.empty();
+  s.gravity = sim.gravity().kind;
+  s.harmonics_available = !sim.gravity().field_path.empty();
   s.thrust_coupling = thrust.coupling;
-  s.force_evaluations = sim_.force_evaluations();
+  s.force_evaluations = sim.force_evaluations();
   return s;
 }
 
@@ -112,7 +113,7 @@ void SnapshotProducer::run_lattice() {
     }
     if (status == RunStatus::ok)
       for (const ParameterChange& change : changes) sim_.apply(change);
-    Snapshot s = snapshot_of(sim_.state());
+    Snapshot s = simulation_snapshot(sim_);
     s.earth_angle_rad = earth.angle_rad(s.t_tu);
     s.sun_direction = sun.position(s.t_tu).normalized();
     std::unique_lock lock(mutex_);

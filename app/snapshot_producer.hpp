@@ -25,6 +25,11 @@
 
 namespace ff {
 
+// The snapshot of `sim`'s current state: t, r, v, the pairs' diagnostics and the parameters in
+// force (thrust law, thrusters, gravity model). The caller dresses it (Earth angle, Sun direction)
+// and sets time_scale where it has one. Shared by SnapshotProducer and LiveProducer.
+Snapshot simulation_snapshot(const Simulation& sim);
+
 // A change and the lattice index it is applied at.
 struct ScheduledChange {
   long long index = 0;
@@ -89,7 +94,6 @@ class SnapshotProducer {
  private:
   void produce();
   void run_lattice();
-  Snapshot snapshot_of(const FormationState& state) const;
   void check(const ParameterChange& change) const;
 
   SimulationSetup setup_;

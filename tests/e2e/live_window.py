@@ -8,6 +8,8 @@
    track with xdotool (real X pointer events through GLFW).
 3. Closes the session with SIGINT and checks the recording: the press and release, and an
    `applied thrust.epsilon` of about 10^(-9 + 0.75 * 6).
+4. Replays the recording with `formflight replay --hash` and checks that its sim and image hashes
+   equal the session's --hash-log (live_browser.replay_and_compare).
 """
 import argparse
 import json
@@ -21,7 +23,7 @@ import time
 import urllib.request
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from live_browser import ROOT, free_port, start_live, wait_for  # noqa: E402
+from live_browser import ROOT, free_port, replay_and_compare, start_live, wait_for  # noqa: E402
 
 
 def widget_rects(args):
@@ -51,8 +53,9 @@ def main():
     y = round((y0 + y1) / 2)
     xa, xb = round(track0 + 0.25 * (track1 - track0)), round(track0 + 0.75 * (track1 - track0))
     with tempfile.TemporaryDirectory() as out:
-        replay = os.path.join(out, "window.replay")
-        live = subprocess.Popen([args.formflight, "live", args.scenario, "--window", "--record", replay],
+        replay, hashes = os.path.join(out, "window.replay"), os.path.join(out, "window.hashes")
+        live = subprocess.Popen([args.formflight, "live", args.scenario, "--window", "--record", replay,
+                                 "--hash-log", hashes],
                                 stderr=subprocess.PIPE, text=True)
         try:
             assert "window" in live.stderr.readline()
@@ -79,6 +82,7 @@ def main():
         epsilon, expected = float(m.group(1)), 10 ** (-9 + 0.75 * 6)
         print("window: epsilon -> %g (expected about %g)" % (epsilon, expected))
         assert abs(epsilon / expected - 1) < 0.1
+        replay_and_compare(args, replay, open(hashes).read().splitlines(), os.path.join(out, "replay"))
     print("live window test: passed")
 
 
