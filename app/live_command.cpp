@@ -99,7 +99,7 @@ void add_live_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--bind", o->bind, "address to listen on; any but loopback needs the printed token")->capture_default_str();
   cmd->add_option("--port", o->port, "TCP port (0: any free one)")->capture_default_str()->check(CLI::Range(0, 65535));
   cmd->add_option("--size", o->session.size, "WIDTHxHEIGHT (even sides)")->capture_default_str();
-  cmd->add_option("--fps", o->session.fps, "frames per second, 1..120")->capture_default_str();
+  cmd->add_option("--fps", o->session.fps, "frames per second, a whole number 1..120")->capture_default_str();
   cmd->add_option("--time-scale", o->session.time_scale, "simulated seconds per second (default: the scenario's duration in 60 s)");
   cmd->add_option("--frames", o->session.max_frames, "stop after this many frames (default: at Ctrl+C)")->check(CLI::PositiveNumber);
   cmd->add_option("--record", o->session.record, "write what the person did as a replay file");
