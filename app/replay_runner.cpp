@@ -213,11 +213,12 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
     for (const ReplayStatement& s : f.statements)
       if (s.kind == Kind::snapshot) snapshots[q].push_back(snapshot_folder(o.out) / (s.text + ".png"));
 
-  long long sub = 1;
-  for (std::size_t q = 0; q + 1 < tl.frame_times_tu.size(); ++q) {
-    const double dt = tl.frame_times_tu[q + 1] - tl.frame_times_tu[q];
-    if (dt > 0.0) sub = std::max(sub, trail_snapshots_per_frame(tl.setup.initial, dt));
-  }
+  // Trail snapshots per frame: as live mode, from the time per frame in force (a pause keeps it).
+  const auto trail_counts = [&](const std::vector<double>& rates_tu) {
+    std::vector<long long> counts;
+    for (long long q = 0; q < tl.frames; ++q) counts.push_back(trail_snapshots_per_frame(tl.setup.initial, rates_tu[q]));
+    return counts;
+  };
 
   use_render_thread_defaults();
   auto context = render::make_gl_context(render::parse_gl_backend(o.gl), view.width_px, view.height_px);
@@ -230,6 +231,11 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
         render::default_render_assets());
     for (const auto& w : overlay->warnings()) result.warnings.push_back(w);
   }
+  // The frame times and time-scales, which the overlay's Time-scale slider changes (from the frame
+  // after the one it moved in) unless this is a recording, whose recorded values are in already.
+  ReplayFrameClock clock = tl.clock;
+  std::vector<double> scales = tl.time_scale;
+  double overlay_scale = overlay ? overlay->time_scale() : 0.0;
   const auto frame_view = [&](long long q) {
     bool changed = false;
     for (const ReplayStatement& s : frame_at(q).statements) {
@@ -240,7 +246,10 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
       if (s.kind == Kind::chapter && overlay) overlay->set_chapter(s.text);
     }
     if (changed && q > 0) renderer.set_view(view);
-    if (overlay && q > 0 && tl.time_scale[q] != tl.time_scale[q - 1]) overlay->set_time_scale(tl.time_scale[q]);
+    if (overlay && q > 0 && scales[q] != scales[q - 1]) {
+      overlay->set_time_scale(scales[q]);
+      overlay_scale = overlay->time_scale();
+    }
   };
   frame_view(0);
 
@@ -264,7 +273,7 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
 
   std::vector<ScheduledChange> first;
   if (ParameterChange c = script_changes(0, {}); !c.empty()) first.push_back({0, std::move(c)});
-  SnapshotProducer producer(tl.setup, tl.frame_times_tu, sub, 256, first, true);
+  SnapshotProducer producer(tl.setup, tl.frame_times_tu, trail_counts(tl.clock.rates()), 256, first, true);
   producer.open_frame(0);
 
   // Recordings: the overlay's recorded changes in frame order, matched against what the overlay
@@ -283,26 +292,39 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
   // After frame q's overlay: the simulation changes of frame q + 1, then release it.
   const auto end_of_frame = [&](long long q, const std::optional<ParameterChange>& made) {
     ParameterChange next;
-    if (made) {
-      const auto values = applied_values(*made, state);
-      for (const auto& [name, value] : values) {
-        result.overlay_applied.push_back("frame " + std::to_string(q) + ": applied " + name + " " + value);
-        if (!tl.recording) {
-          recorder.overlay_applied(q, name, value);
-          continue;
-        }
-        const ReplayStatement* expected = recorded.empty() ? nullptr : recorded.front().applied;
-        if (!expected || expected->name != name || expected->value != value)
-          throw ReplayDiverged("replay diverged at frame " + std::to_string(q) + ": the overlay applied " + name + " " + value +
-                               (!expected ? std::string(", and the recording has no further change")
-                                          : ", the recording's next change is applied " + expected->name + " " +
-                                                expected->value + " (" + expected->at.file + ":" +
-                                                std::to_string(expected->at.line) + ")"));
-        recorded.pop_front();
-      }
+    std::vector<std::pair<std::string, std::string>> values;
+    if (made) values = applied_values(*made, state);
+    std::optional<double> new_scale;
+    if (overlay && overlay->time_scale() != overlay_scale) {
+      new_scale = overlay_scale = overlay->time_scale();
+      values.emplace_back("time-scale", shortest_number(*new_scale));
+    }
+    for (const auto& [name, value] : values) {
+      result.overlay_applied.push_back("frame " + std::to_string(q) + ": applied " + name + " " + value);
       if (!tl.recording) {
+        recorder.overlay_applied(q, name, value);
+        continue;
+      }
+      const ReplayStatement* expected = recorded.empty() ? nullptr : recorded.front().applied;
+      if (!expected || expected->name != name || expected->value != value)
+        throw ReplayDiverged("replay diverged at frame " + std::to_string(q) + ": the overlay applied " + name + " " + value +
+                             (!expected ? std::string(", and the recording has no further change")
+                                        : ", the recording's next change is applied " + expected->name + " " +
+                                              expected->value + " (" + expected->at.file + ":" +
+                                              std::to_string(expected->at.line) + ")"));
+      recorded.pop_front();
+    }
+    if (!tl.recording) {
+      if (made) {
         state.apply(*made);
         next = *made;
+      }
+      if (new_scale && q + 1 < tl.frames) {
+        clock.set_time_scale(q + 1, *new_scale);
+        clock.compute();
+        scales.assign(clock.scales().begin(), clock.scales().begin() + tl.frames);
+        if (q + 2 < tl.frames)
+          producer.retime(q + 2, {clock.times().begin(), clock.times().begin() + tl.frames}, trail_counts(clock.rates()));
       }
     }
     if (tl.recording) {
@@ -326,7 +348,7 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
   };
 
   PipelineOptions pipeline_options;
-  pipeline_options.snapshots_per_frame = sub;
+  pipeline_options.is_frame = [&producer](long long k) { return producer.is_frame_index(k); };
   pipeline_options.sequential = o.sequential;
   pipeline_options.video = video;
   RenderPipeline pipeline(producer, renderer, tap, pipeline_options);

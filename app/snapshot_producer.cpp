@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <tuple>
+#include <utility>
 
 #include "app/run_statistics.hpp"
 #include "sim/earth_rotation.hpp"
@@ -32,11 +34,13 @@ const std::vector<double>& checked_times(const std::vector<double>& t) {
 
 }  // namespace
 
-SnapshotProducer::SnapshotProducer(const SimulationSetup& setup, std::vector<double> frame_times_tu, long long per_frame,
+SnapshotProducer::SnapshotProducer(const SimulationSetup& setup, std::vector<double> frame_times_tu, std::vector<long long> per_frame,
                                    std::size_t capacity, const std::vector<ScheduledChange>& schedule, bool gated)
-    : setup_(setup), sim_(setup), frame_tu_(0.0), frame_times_tu_(checked_times(frame_times_tu)),
-      per_frame_(std::max<long long>(per_frame, 1)), frames_(static_cast<long long>(frame_times_tu_.size())),
-      gated_(gated), capacity_(std::max<std::size_t>(capacity, 1)) {
+    : setup_(setup), sim_(setup), frame_tu_(0.0), frame_times_tu_(checked_times(frame_times_tu)), per_frame_(1),
+      frames_(static_cast<long long>(frame_times_tu_.size())), gated_(gated), capacity_(std::max<std::size_t>(capacity, 1)) {
+  if (per_frame.size() != frame_times_tu_.size()) throw std::invalid_argument("snapshot producer: one snapshot count per frame");
+  first_index_.assign(per_frame.size() + 1, 0);
+  for (std::size_t q = 0; q < per_frame.size(); ++q) first_index_[q + 1] = first_index_[q] + std::max<long long>(per_frame[q], 1);
   for (const ScheduledChange& s : schedule) this->schedule(s.index, s.change);
   thread_ = std::thread([this] { produce(); });
 }
@@ -50,20 +54,21 @@ SnapshotProducer::~SnapshotProducer() {
   thread_.join();
 }
 
-Snapshot SnapshotProducer::snapshot_of(const FormationState& state) const {
+Snapshot simulation_snapshot(const Simulation& sim) {
+  const FormationState& state = sim.state();
   Snapshot s;
   s.t_tu = state.t_tu;
-  s.epoch = setup_.gravity.epoch;
+  s.epoch = sim.gravity().epoch;
   s.r = state.r;
   s.v = state.v;
   s.pairs = diagnose(state).pairs;
-  const ThrustConfig& thrust = sim_.thrust();
+  const ThrustConfig& thrust = sim.thrust();
   s.thrust_terms = thrust.terms;
   s.has_thruster = thrust.has_thruster.empty() ? std::vector<bool>(state.size(), true) : thrust.has_thruster;
-  s.gravity = sim_.gravity().kind;
-  s.harmonics_available = !sim_.gravity().field_path.empty();
+  s.gravity = sim.gravity().kind;
+  s.harmonics_available = !sim.gravity().field_path.empty();
   s.thrust_coupling = thrust.coupling;
-  s.force_evaluations = sim_.force_evaluations();
+  s.force_evaluations = sim.force_evaluations();
   return s;
 }
 
@@ -86,16 +91,20 @@ void SnapshotProducer::run_lattice() {
   // same models as the forces (uniform rotation from the epoch angle, ERFA's Sun).
   const EarthRotation earth(setup_.gravity.epoch, true);
   const ChebyshevEphemeris sun(Body::sun, setup_.gravity.epoch);
-  const long long last = (frames_ - 1) * per_frame_;
-  for (long long k = 0; k <= last; ++k) {
-    const RunStatus status = sim_.advance_to(lattice_time(k));
+  for (long long k = 0;; ++k) {
+    double t_tu = 0.0;
+    long long q = 0, i = 0;
+    {
+      std::lock_guard lock(mutex_);  // retime() may move later frames meanwhile
+      if (k > last_index()) break;
+      std::tie(q, i) = frame_of(k);
+      t_tu = lattice_time(k);
+    }
+    const RunStatus status = sim_.advance_to(t_tu);
     std::vector<ParameterChange> changes;
     {
       std::unique_lock lock(mutex_);
-      if (gated_ && k % per_frame_ == 0) {
-        const long long q = k / per_frame_;
-        changed_.wait(lock, [&] { return stop_ || opened_ >= q; });
-      }
+      if (gated_ && i == 0) changed_.wait(lock, [&] { return stop_ || opened_ >= q; });
       if (stop_) return;
       passed_ = k + 1;  // from here on, changes go to later indices
       const auto [first, end] = scheduled_.equal_range(k);
@@ -104,7 +113,7 @@ void SnapshotProducer::run_lattice() {
     }
     if (status == RunStatus::ok)
       for (const ParameterChange& change : changes) sim_.apply(change);
-    Snapshot s = snapshot_of(sim_.state());
+    Snapshot s = simulation_snapshot(sim_);
     s.earth_angle_rad = earth.angle_rad(s.t_tu);
     s.sun_direction = sun.position(s.t_tu).normalized();
     std::unique_lock lock(mutex_);
@@ -121,8 +130,30 @@ void SnapshotProducer::run_lattice() {
   }
 }
 
+std::pair<long long, long long> SnapshotProducer::frame_of(long long k) const {
+  if (first_index_.empty()) return {k / per_frame_, k % per_frame_};
+  const auto it = std::upper_bound(first_index_.begin(), first_index_.end(), k) - 1;
+  return {it - first_index_.begin(), k - *it};
+}
+
+long long SnapshotProducer::last_index() const {
+  return first_index_.empty() ? (frames_ - 1) * per_frame_ : first_index_[static_cast<std::size_t>(frames_ - 1)];
+}
+
+long long SnapshotProducer::frame_index(long long q) const {
+  if (first_index_.empty()) return q * per_frame_;
+  std::lock_guard lock(mutex_);
+  return first_index_.at(static_cast<std::size_t>(q));
+}
+
+bool SnapshotProducer::is_frame_index(long long k) const {
+  if (first_index_.empty()) return k % per_frame_ == 0;
+  std::lock_guard lock(mutex_);
+  return std::binary_search(first_index_.begin(), first_index_.end(), k);
+}
+
 double SnapshotProducer::lattice_time(long long k) const {
-  const long long q = k / per_frame_, i = k % per_frame_;
+  const auto [q, i] = frame_of(k);
   if (frame_times_tu_.empty()) {
     const double sub_tu = frame_tu_ / static_cast<double>(per_frame_);
     return static_cast<double>(q) * frame_tu_ + static_cast<double>(i) * sub_tu;
@@ -130,7 +161,8 @@ double SnapshotProducer::lattice_time(long long k) const {
   const double t0 = frame_times_tu_[static_cast<std::size_t>(q)];
   if (i == 0) return t0;
   const double t1 = frame_times_tu_[static_cast<std::size_t>(q + 1)];
-  return t0 + static_cast<double>(i) * ((t1 - t0) / static_cast<double>(per_frame_));
+  const long long per_frame = first_index_[static_cast<std::size_t>(q + 1)] - first_index_[static_cast<std::size_t>(q)];
+  return t0 + static_cast<double>(i) * ((t1 - t0) / static_cast<double>(per_frame));
 }
 
 void SnapshotProducer::open_frame(long long q) {
@@ -139,6 +171,22 @@ void SnapshotProducer::open_frame(long long q) {
     opened_ = std::max(opened_, q);
   }
   changed_.notify_all();
+}
+
+void SnapshotProducer::retime(long long from_frame, const std::vector<double>& times, const std::vector<long long>& per_frame) {
+  std::lock_guard lock(mutex_);
+  if (!gated_ || frame_times_tu_.empty() || from_frame < 1 || from_frame - 1 <= opened_)
+    throw std::logic_error("snapshot producer: frame " + std::to_string(from_frame) + " can no longer be moved");
+  if (times.size() != frame_times_tu_.size() || per_frame.size() != frame_times_tu_.size())
+    throw std::invalid_argument("snapshot producer: retime needs one time and one snapshot count per frame");
+  const auto from = static_cast<std::size_t>(from_frame);
+  for (std::size_t q = from; q < times.size(); ++q)
+    if (!std::isfinite(times[q]) || times[q] < (q == from ? frame_times_tu_[q - 1] : times[q - 1]))
+      throw std::invalid_argument("snapshot producer: frame times must be finite and non-decreasing (frame " + std::to_string(q) + ")");
+  // The simulation thread reads lattice times under this mutex, and frame from_frame - 1's
+  // trail only after that frame is released, so nothing it has used moves.
+  std::copy(times.begin() + static_cast<std::ptrdiff_t>(from), times.end(), frame_times_tu_.begin() + static_cast<std::ptrdiff_t>(from));
+  for (std::size_t q = from - 1; q < per_frame.size(); ++q) first_index_[q + 1] = first_index_[q] + std::max<long long>(per_frame[q], 1);
 }
 
 std::optional<Snapshot> SnapshotProducer::next() {
