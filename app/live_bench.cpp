@@ -28,7 +28,7 @@ namespace {
 
 struct LiveBenchOptions {
   std::string size = "1280x720", gl = "automatic";
-  double fps = 30.0;
+  int fps = 30;
   long long frames = 300;
   int trials = 30;
 };
@@ -100,7 +100,7 @@ int bench_live(const LiveBenchOptions& o) {
     std::vector<double> l = client.latency_ms;
     std::sort(l.begin(), l.end());
     auto at = [&](double p) { return l[std::min(l.size() - 1, static_cast<std::size_t>(p * static_cast<double>(l.size())))]; };
-    std::printf("bench live %s, session fps %.0f: client received %.1f frames/s (%lld frames, JPEG %.0f kB); "
+    std::printf("bench live %s, session fps %d: client received %.1f frames/s (%lld frames, JPEG %.0f kB); "
                 "session drew %.1f frames/s (%lld rebases)\n",
                 o.size.c_str(), o.fps, static_cast<double>(client.frames) / client.frames_s, client.frames,
                 static_cast<double>(client.jpeg_bytes) / 1e3, static_cast<double>(r.frames) / r.wall_s, r.pacer_rebases);
@@ -119,7 +119,7 @@ void add_live_bench_command(CLI::App& bench, int& exit_code) {
   auto o = std::make_shared<LiveBenchOptions>();
   CLI::App* live = bench.add_subcommand("live", "frame rate and input-to-photon latency of `formflight live` on loopback");
   live->add_option("--size", o->size, "WIDTHxHEIGHT")->capture_default_str();
-  live->add_option("--fps", o->fps, "the session's frame rate (its wall-clock pacing), 1..120")->capture_default_str();
+  live->add_option("--fps", o->fps, "the session's frame rate (its wall-clock pacing), a whole number 1..120")->capture_default_str()->check(CLI::Range(1, 120));
   live->add_option("--frames", o->frames, "frames to pull for the frame rate")->capture_default_str()->check(CLI::Range(1LL, 100000LL));
   live->add_option("--trials", o->trials, "pointer moves for the latency")->capture_default_str()->check(CLI::Range(1, 10000));
   live->add_option("--gl", o->gl, "osmesa | egl | automatic")->capture_default_str()->check(CLI::IsMember({"osmesa", "egl", "automatic"}));
