@@ -119,4 +119,27 @@ std::vector<PairSummary> RunStatistics::summarize() const {
   return out;
 }
 
+void RunStatistics::save(StateWriter& out) const {
+  out.tag("run_statistics");
+  out.u64(samples_);
+  out.f64(last_time_tu_);
+  out.u64(pairs_.size());
+  for (const PairAccumulator& acc : pairs_) {
+    acc.theta.save(out);
+    for (double x : {acc.etilde_sum, acc.etilde_min, acc.etilde_max, acc.distance_min, acc.distance_max, acc.a_sum}) out.f64(x);
+  }
+}
+
+void RunStatistics::load(StateReader& in) {
+  in.tag("run_statistics");
+  samples_ = in.u64();
+  last_time_tu_ = in.f64();
+  if (in.u64() != pairs_.size()) throw StateFormatError("checkpoint: wrong number of satellite pairs");
+  for (PairAccumulator& acc : pairs_) {
+    acc.theta.load(in);
+    for (double* x : {&acc.etilde_sum, &acc.etilde_min, &acc.etilde_max, &acc.distance_min, &acc.distance_max, &acc.a_sum})
+      *x = in.f64();
+  }
+}
+
 }  // namespace ff

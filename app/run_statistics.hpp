@@ -7,6 +7,7 @@
 #include "sim/formation_state.hpp"
 #include "sim/model_config.hpp"
 #include "sim/relative_motion.hpp"
+#include "sim/state_stream.hpp"
 #include "sim/theta_oscillation.hpp"
 
 namespace ff {
@@ -42,6 +43,9 @@ class RunStatistics {
   std::vector<PairSummary> summarize() const;
   std::size_t samples() const { return samples_; }
   double last_time_tu() const { return last_time_tu_; }
+  // Checkpoints: every accumulator exactly; load into statistics made with the same arguments.
+  void save(StateWriter& out) const;
+  void load(StateReader& in);
 
  private:
   struct PairAccumulator {

@@ -273,4 +273,44 @@ RunStatus Dop853::advance_to(double t_tu, FormationState& out) {
   return RunStatus::ok;
 }
 
+void Dop853::save(StateWriter& out) const {
+  // Everything a later step or dense output reads: the last step's stages feed the lazily
+  // built continuous extension, so they are saved too (not only the solution).
+  out.tag("dop853");
+  for (const Vectors* x : {&r_, &v_, &r_old_, &v_old_, &r_new_, &v_new_, &r_stage_}) out.vectors(*x);
+  for (const auto* group : {&dv_, &acc_, &cont_r_, &cont_v_})
+    for (const Vectors& x : *group) out.vectors(x);
+  t_.save(out);
+  t_old_.save(out);
+  out.f64(h_last_);
+  out.f64(h_);
+  out.f64(err_old_);
+  out.f64(last_request_tu_);
+  out.flag(reject_);
+  out.flag(fsal_pending_);
+  out.flag(dense_ready_);
+  save_status(out, status_);
+  out.u64(accepted_steps_);
+  out.u64(rejected_steps_);
+}
+
+void Dop853::load(StateReader& in) {
+  in.tag("dop853");
+  for (Vectors* x : {&r_, &v_, &r_old_, &v_old_, &r_new_, &v_new_, &r_stage_}) in.vectors(*x, n_);
+  for (auto* group : {&dv_, &acc_, &cont_r_, &cont_v_})
+    for (Vectors& x : *group) in.vectors(x, n_);
+  t_.load(in);
+  t_old_.load(in);
+  h_last_ = in.f64();
+  h_ = in.f64();
+  err_old_ = in.f64();
+  last_request_tu_ = in.f64();
+  reject_ = in.flag();
+  fsal_pending_ = in.flag();
+  dense_ready_ = in.flag();
+  status_ = load_status(in);
+  accepted_steps_ = in.u64();
+  rejected_steps_ = in.u64();
+}
+
 }  // namespace ff

@@ -43,6 +43,8 @@ class Dop853 final : public Integrator {
   void restart(const FormationState& s) override;
   // Accepted steps, summed over restarts.
   std::uint64_t steps() const override { return accepted_steps_; }
+  void save(StateWriter& out) const override;
+  void load(StateReader& in) override;
 
   std::uint64_t rejected_steps() const { return rejected_steps_; }
   // Time reached by the step sequence (the end of the last accepted step).

@@ -445,4 +445,58 @@ RunStatus GaussJackson8::advance_to(double t_tu, FormationState& out) {
   return RunStatus::ok;
 }
 
+void GaussJackson8::save(StateWriter& out) const {
+  out.tag("gauss_jackson8");
+  out.state(start_);
+  out.f64(t_start_);
+  out.f64(h_);
+  out.f64(lattice_tu_);
+  out.i64(nodes_per_sample_);
+  out.i64(samples_per_node_);
+  out.i64(newest_);
+  for (const auto* ring : {&r_, &v_, &a_})
+    for (const std::vector<Vec3>& x : *ring) out.vectors(x);
+  for (const std::vector<Vec3>* x : {&s1_, &s2_, &s1_lo_, &s2_lo_}) out.vectors(*x);
+  bridge_->save(out);
+  out.flag(bridging_);
+  out.i64(bridge_node_);
+  // Empty until the first bridge.
+  out.flag(!bridge_state_.r.empty());
+  if (!bridge_state_.r.empty()) out.state(bridge_state_);
+  out.i64(resolved_nodes_);
+  out.u64(bridges_);
+  out.f64(last_request_tu_);
+  save_status(out, status_);
+  out.u64(steps_);
+}
+
+void GaussJackson8::load(StateReader& in) {
+  in.tag("gauss_jackson8");
+  in.state(start_, n_sat_);
+  t_start_ = in.f64();
+  h_ = in.f64();
+  lattice_tu_ = in.f64();
+  nodes_per_sample_ = in.i64();
+  samples_per_node_ = in.i64();
+  if (nodes_per_sample_ < 1 || samples_per_node_ < 1) throw StateFormatError("checkpoint: bad gauss_jackson8 lattice");
+  newest_ = in.i64();
+  for (auto* ring : {&r_, &v_, &a_})
+    for (std::vector<Vec3>& x : *ring) in.vectors(x, n_sat_);
+  for (std::vector<Vec3>* x : {&s1_, &s2_, &s1_lo_, &s2_lo_}) in.vectors(*x, n_sat_);
+  bridge_->load(in);
+  bridging_ = in.flag();
+  bridge_node_ = in.i64();
+  if (in.flag())
+    in.state(bridge_state_, n_sat_);
+  else
+    bridge_state_ = FormationState{};
+  const std::int64_t resolved = in.i64();
+  if (resolved < 0 || resolved > std::numeric_limits<int>::max()) throw StateFormatError("checkpoint: bad gauss_jackson8 bridge counter");
+  resolved_nodes_ = static_cast<int>(resolved);
+  bridges_ = in.u64();
+  last_request_tu_ = in.f64();
+  status_ = load_status(in);
+  steps_ = in.u64();
+}
+
 }  // namespace ff

@@ -66,6 +66,10 @@ class GaussJackson8 final : public Integrator {
   // Grid steps taken after s (the 4 forward start-up nodes included), summed over restarts,
   // plus the DOP853 steps of the bridges.
   std::uint64_t steps() const override { return steps_ + bridge_->steps(); }
+  // The grid (lattice, node ring, compensated sums), the bridge with its DOP853, the counters.
+  // The start-up integrators are not saved: every start-up restarts them from its own state.
+  void save(StateWriter& out) const override;
+  void load(StateReader& in) override;
   // How many times the grid handed over to DOP853 (see the header comment).
   std::uint64_t bridges() const { return bridges_; }
 

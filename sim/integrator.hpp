@@ -18,6 +18,7 @@
 
 #include "sim/acceleration.hpp"
 #include "sim/formation_state.hpp"
+#include "sim/state_stream.hpp"
 
 namespace ff {
 
@@ -42,6 +43,12 @@ class Integrator {
   // Forgets history and continues from `s` (after a discontinuous change of the forces).
   virtual void restart(const FormationState& s) = 0;
   virtual std::uint64_t steps() const = 0;
+  // Checkpoints: save writes the complete state (history, step controller, counters, status);
+  // load, on an integrator built with the same forces, initial state and options, restores it,
+  // after which the integrator continues bit for bit as the saved one would have. load throws
+  // StateFormatError for bytes that do not fit (truncated, another method or formation).
+  virtual void save(StateWriter& out) const = 0;
+  virtual void load(StateReader& in) = 0;
 };
 
 // Methods known to make_integrator.

@@ -5,6 +5,7 @@
 #include <span>
 
 #include "sim/integrator.hpp"
+#include "sim/state_stream.hpp"
 #include "sim/vec3.hpp"
 
 namespace ff {
@@ -29,11 +30,28 @@ class CompensatedTime {
   double offset_of(double t_tu) const { return (t_tu - hi_) - lo_; }
   // (this time) + fraction_dt_tu, the time of a stage inside a step.
   double plus(double fraction_dt_tu) const { return hi_ + (lo_ + fraction_dt_tu); }
+  // Both parts, exactly (checkpoints).
+  void save(StateWriter& out) const {
+    out.f64(hi_);
+    out.f64(lo_);
+  }
+  void load(StateReader& in) {
+    hi_ = in.f64();
+    lo_ = in.f64();
+  }
 
  private:
   double hi_ = 0.0;
   double lo_ = 0.0;
 };
+
+// A RunStatus in a checkpoint.
+inline void save_status(StateWriter& out, RunStatus status) { out.u64(static_cast<std::uint64_t>(status)); }
+inline RunStatus load_status(StateReader& in) {
+  const std::uint64_t x = in.u64();
+  if (x > static_cast<std::uint64_t>(RunStatus::step_collapse)) throw StateFormatError("checkpoint: bad run status");
+  return static_cast<RunStatus>(x);
+}
 
 // True when every component of every vector is finite.
 inline bool all_finite(std::span<const Vec3> values) {

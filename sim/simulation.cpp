@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "sim/force_builder.hpp"
+#include "sim/integrator_support.hpp"
 
 namespace ff {
 
@@ -36,6 +37,24 @@ void Simulation::apply(const ParameterChange& change) {
   setup_.gravity = std::move(gravity);
   setup_.thrust = std::move(thrust);
   integrator_->restart(state_);
+}
+
+void Simulation::save(StateWriter& out) const {
+  out.tag("simulation");
+  out.tag(integrator_->name());
+  out.state(state_);
+  save_status(out, status_);
+  out.u64(acceleration_.evaluations());
+  integrator_->save(out);
+}
+
+void Simulation::load(StateReader& in) {
+  in.tag("simulation");
+  in.tag(integrator_->name());
+  in.state(state_, setup_.initial.size());
+  status_ = load_status(in);
+  acceleration_.set_evaluations(in.u64());
+  integrator_->load(in);
 }
 
 }  // namespace ff

@@ -49,6 +49,12 @@ class Simulation {
   std::uint64_t steps() const { return integrator_->steps(); }
   const ForceModel& forces() const { return *forces_; }
   std::string_view integrator_name() const { return integrator_->name(); }
+  // Checkpoints: the state, status, force-evaluation counter and the integrator's complete
+  // state. load needs a Simulation built with the parameters in force when save was called (the
+  // set-up, with the same changes applied); it then continues bit for bit as the saved one would
+  // have. Throws StateFormatError for bytes that do not fit (other method, formation, truncated).
+  void save(StateWriter& out) const;
+  void load(StateReader& in);
 
  private:
   SimulationSetup setup_;

@@ -81,4 +81,47 @@ ThetaOscillation::Result ThetaOscillation::result() const {
   return r;
 }
 
+void ThetaOscillation::save(StateWriter& out) const {
+  out.tag("theta_oscillation");
+  out.f64(window_tu_);
+  out.u64(window_.size());
+  for (const Node& node : window_) {
+    out.f64(node.t_tu);
+    out.f64(node.theta_rad);
+    out.f64(node.integral);
+  }
+  out.f64(t_first_);
+  out.flag(started_);
+  out.f64(unwrap_offset_);
+  out.f64(last_wrapped_);
+  out.f64(integral_);
+  out.f64(integral_compensation_);
+  out.doubles(averaged_t_tu_);
+  out.doubles(averaged_theta_rad_);
+}
+
+void ThetaOscillation::load(StateReader& in) {
+  in.tag("theta_oscillation");
+  if (in.f64() != window_tu_) throw StateFormatError("checkpoint: theta window differs from the scenario's");
+  const std::uint64_t nodes = in.u64();
+  if (nodes > in.remaining() / (3 * sizeof(double))) throw StateFormatError("checkpoint: truncated");
+  window_.clear();
+  for (std::uint64_t j = 0; j < nodes; ++j) {
+    Node node;
+    node.t_tu = in.f64();
+    node.theta_rad = in.f64();
+    node.integral = in.f64();
+    window_.push_back(node);
+  }
+  t_first_ = in.f64();
+  started_ = in.flag();
+  unwrap_offset_ = in.f64();
+  last_wrapped_ = in.f64();
+  integral_ = in.f64();
+  integral_compensation_ = in.f64();
+  in.doubles(averaged_t_tu_);
+  in.doubles(averaged_theta_rad_);
+  if (averaged_t_tu_.size() != averaged_theta_rad_.size()) throw StateFormatError("checkpoint: bad theta series");
+}
+
 }  // namespace ff

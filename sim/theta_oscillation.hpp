@@ -12,6 +12,8 @@
 #include <limits>
 #include <vector>
 
+#include "sim/state_stream.hpp"
+
 namespace ff {
 
 class ThetaOscillation {
@@ -29,6 +31,9 @@ class ThetaOscillation {
     std::size_t averaged_samples = 0;
   };
   Result result() const;
+  // Checkpoints: the complete streaming state; load into an object made with the same window.
+  void save(StateWriter& out) const;
+  void load(StateReader& in);
 
  private:
   struct Node {
