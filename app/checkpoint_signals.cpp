@@ -29,4 +29,11 @@ InterruptGuard::~InterruptGuard() {
 
 int InterruptGuard::interrupt_signal() { return received; }
 
+void ignore_file_size_signal() {
+  struct sigaction ignore {};
+  ignore.sa_handler = SIG_IGN;
+  sigemptyset(&ignore.sa_mask);
+  sigaction(SIGXFSZ, &ignore, nullptr);
+}
+
 }  // namespace ff

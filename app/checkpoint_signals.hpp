@@ -22,4 +22,8 @@ class InterruptGuard {
   struct sigaction old_int_ {}, old_term_ {}, old_xfsz_ {};
 };
 
+// For commands without checkpoints (render): ignore SIGXFSZ for the rest of the process, so that
+// a file-size limit makes writes fail (EFBIG) and the command ends with its I/O error message.
+void ignore_file_size_signal();
+
 }  // namespace ff

@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "app/atomic_file.hpp"
+#include "app/checkpoint_signals.hpp"
 #include "app/commands.hpp"
 #include "app/frame_output.hpp"
 #include "app/frame_size.hpp"
@@ -52,6 +53,7 @@ render::RenderSettings settings_from(const RenderOptions& o) {
 bool is_video_path(const std::filesystem::path& p) { return p.extension() == ".mp4"; }
 
 int render_animation(const RenderOptions& o) {
+  ignore_file_size_signal();  // a file-size limit is reported like a full disk (docs/RELIABILITY.md)
   Scenario scenario;
   SimulationSetup setup;
   render::RenderSettings settings;

@@ -3,6 +3,7 @@
 // be killed at a chosen moment), wait for it, and compare output folders byte for byte.
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,10 +18,17 @@
 
 namespace ff::test {
 
-// Starts FORMFLIGHT_BINARY with `args`; stdout and stderr go to `log` (appended).
-inline pid_t spawn_formflight(const std::vector<std::string>& args, const std::filesystem::path& log) {
+// Starts FORMFLIGHT_BINARY with `args`; stdout and stderr go to `log` (appended). A non-negative
+// file_size_limit_bytes sets RLIMIT_FSIZE in the child: a write beyond it fails with EFBIG (once
+// SIGXFSZ is ignored, which formflight does itself), like a disk that is full.
+inline pid_t spawn_formflight(const std::vector<std::string>& args, const std::filesystem::path& log,
+                              long long file_size_limit_bytes = -1) {
   const pid_t pid = ::fork();
   if (pid == 0) {
+    if (file_size_limit_bytes >= 0) {
+      const rlimit limit{static_cast<rlim_t>(file_size_limit_bytes), static_cast<rlim_t>(file_size_limit_bytes)};
+      ::setrlimit(RLIMIT_FSIZE, &limit);
+    }
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
     if (fd >= 0) {
       ::dup2(fd, 1);
