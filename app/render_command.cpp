@@ -52,6 +52,32 @@ render::RenderSettings settings_from(const RenderOptions& o) {
 
 bool is_video_path(const std::filesystem::path& p) { return p.extension() == ".mp4"; }
 
+// Limits of the options (docs/RELIABILITY.md, "Limits"); each failure names the option.
+// Sides are 2..16384 (parse_frame_size), so a frame's RGBA bytes (at most 2^30) fit in 32 bits.
+// An H.264 frame holds at most 139264 macroblocks of 16x16 pixels (level 6.2, ITU-T H.264
+// Table A-1), so larger MP4 frames are refused here rather than by the encoder.
+constexpr long long kLargestVideoPixels = 139264LL * 256;
+constexpr double kLongestRenderTu = 1e7;
+
+std::string short_number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", x);
+  return text;
+}
+
+void check_render_limits(const RenderOptions& o, const render::RenderSettings& settings) {
+  if (o.frames <= 0 && !(o.duration_s > 0.0 && o.duration_s <= 1e7 / o.fps))
+    throw std::invalid_argument("--duration must be positive and give at most 1e7 frames, got " + short_number(o.duration_s));
+  if (o.time_per_frame_tu != 0.0 && !(o.time_per_frame_tu > 0.0 && std::isfinite(o.time_per_frame_tu)))
+    throw std::invalid_argument("--time-per-frame must be a positive number of tu, got " + short_number(o.time_per_frame_tu));
+  if (o.speed != 0.0 && !(o.speed > 0.0 && std::isfinite(o.speed)))
+    throw std::invalid_argument("--speed must be a positive number, got " + short_number(o.speed));
+  const long long pixels = static_cast<long long>(settings.width_px) * settings.height_px;
+  if (is_video_path(o.out) && pixels > kLargestVideoPixels)
+    throw std::invalid_argument("--size " + o.size + ": " + std::to_string(pixels) +
+                                " pixels per frame exceed H.264's largest frame (35651584 pixels, e.g. 8192x4352)");
+}
+
 int render_animation(const RenderOptions& o) {
   ignore_file_size_signal();  // a file-size limit is reported like a full disk (docs/RELIABILITY.md)
   Scenario scenario;
@@ -64,12 +90,16 @@ int render_animation(const RenderOptions& o) {
     setup = simulation_setup(scenario);
     settings = settings_from(o);
     if (o.fps < 1 || o.fps > 240) throw std::invalid_argument("--fps must be 1..240");
+    check_render_limits(o, settings);
     frames = o.frames > 0 ? o.frames : std::llround(o.duration_s * o.fps);
     if (frames < 1 || frames > 10'000'000) throw std::invalid_argument("the video needs 1 to 1e7 frames");
     time_per_frame = o.time_per_frame_tu > 0  ? o.time_per_frame_tu
                      : o.speed > 0            ? o.speed / o.fps / units::time_unit_s
                                               : scenario.run.duration_tu / static_cast<double>(frames);
     if (!(time_per_frame > 0.0) || !std::isfinite(time_per_frame)) throw std::invalid_argument("bad time per frame");
+    if (!(static_cast<double>(frames) * time_per_frame <= kLongestRenderTu))
+      throw std::invalid_argument("the frames span " + short_number(static_cast<double>(frames) * time_per_frame) +
+                                  " tu of simulated time; at most 1e7 tu (the longest scenario duration)");
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
@@ -161,6 +191,10 @@ int render_animation(const RenderOptions& o) {
   } catch (const IoError& e) {
     std::fprintf(stderr, "formflight render: %s\n", e.what());
     return kExitFailure;
+  } catch (const std::invalid_argument& e) {
+    // An option the GL context or the encoder refuses (size above the GL limit, crf, preset).
+    std::fprintf(stderr, "formflight render: %s\n", e.what());
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "formflight render: %s\n", e.what());
     return kExitFailure;

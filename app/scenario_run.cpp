@@ -11,6 +11,10 @@ namespace {
 // Tighter than 1e-3 is needed for anything but a smoke test; looser tolerances let the
 // formation's relative motion (1e-4 of the orbit) drown in integration error.
 constexpr double kLoosestTolerance = 1e-3;
+// Limits that keep a run finite: 1e7 tu is about 255 years, and 1e8 samples make a
+// timeseries.csv of some 20 GB for two satellites (more would fill a disk, not answer a question).
+constexpr double kLongestDurationTu = 1e7;
+constexpr double kMostSamples = 1e8;
 }  // namespace
 
 const toml::table& table_or_empty(const toml::table* table) {
@@ -53,11 +57,17 @@ RunConfig read_run(const Source& source, const toml::table* table) {
     t.fail_header("missing required key run.duration_tu (or run.duration_days)");
   }
   if (!(c.duration_tu > 0.0)) t.fail(duration_key, "must be positive, got " + to_text(*t.number(duration_key)));
+  if (!(c.duration_tu <= kLongestDurationTu))
+    t.fail(duration_key, "at most 1e7 tu (about 255 years), got " + to_text(*t.number(duration_key)));
   // A run shorter than the default interval is sampled once, at its end.
   c.sample_tu = t.number("sample_tu").value_or(std::min(c.sample_tu, c.duration_tu));
   if (!(c.sample_tu > 0.0)) t.fail("sample_tu", "must be positive, got " + to_text(c.sample_tu));
   if (c.sample_tu > c.duration_tu) {
     t.fail("sample_tu", to_text(c.sample_tu) + " tu exceeds the run's duration " + to_text(c.duration_tu) + " tu");
+  }
+  if (!(c.duration_tu / c.sample_tu <= kMostSamples)) {
+    t.fail("sample_tu", to_text(c.sample_tu) + " tu gives " + to_text(c.duration_tu / c.sample_tu) +
+                            " samples; at most 1e8 (take a larger sample_tu)");
   }
   return c;
 }

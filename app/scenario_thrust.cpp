@@ -1,5 +1,7 @@
 // [thrust]: the thruster law R12(Delta) = sum_n c_n Delta^n, which satellites thrust, and how.
+#include <cmath>
 #include <cstdint>
+#include <string>
 
 #include "app/scenario_sections.hpp"
 #include "sim/units.hpp"
@@ -10,6 +12,18 @@ namespace {
 
 // Default law: the paper's constant repulsive acceleration of 1e-6 GM_E / R_E^2 ("1e-6 g").
 constexpr double kDefaultEpsilon = 1e-6;
+// Limits on the law (absurd values are input errors, not runs that stop at once): a coefficient
+// of 10 GM_E / R_E^2 is ten times the surface gravity, far beyond any thruster (the paper's are
+// 1e-6); powers beyond +-10 make Delta^n over- or underflow across a formation's distances.
+constexpr double kLargestCoefficient = 10.0;
+constexpr double kLargestPower = 10.0;
+
+std::string law_limits_error(const PowerTerm& term) {
+  if (!(std::abs(term.power) <= kLargestPower)) return "power n = " + to_text(term.power) + " is outside [-10, 10]";
+  if (!(std::abs(term.coefficient) <= kLargestCoefficient))
+    return "coefficient " + to_text(term.coefficient) + " is outside [-10, 10] GM_E/R_E^2 (ten times the surface gravity)";
+  return {};
+}
 
 std::vector<PowerTerm> read_terms(const TableReader& t) {
   const toml::array& terms = *t.array("terms");
@@ -22,6 +36,7 @@ std::vector<PowerTerm> read_terms(const TableReader& t) {
     term.power = t.source().number(pair[0], what + " power n");
     term.coefficient = t.source().number(pair[1], what + " coefficient c_n");
     if (term.power == 0.0) t.source().fail(pair[0], what + ": power n = 0 is a constant potential and exerts no force");
+    if (const std::string why = law_limits_error(term); !why.empty()) t.source().fail(terms[k], what + ": " + why);
     for (const PowerTerm& earlier : out) {
       if (earlier.power == term.power) t.source().fail(pair[0], what + ": power n = " + to_text(term.power) + " is given twice");
     }
@@ -44,6 +59,8 @@ std::vector<PowerTerm> read_power_law(const TableReader& t) {
   } else {
     term.coefficient = kDefaultEpsilon;
   }
+  if (const std::string why = law_limits_error(term); !why.empty())
+    t.fail(!(std::abs(term.power) <= kLargestPower) ? "power" : t.has("epsilon") ? "epsilon" : "epsilon_mps2", why);
   return {term};
 }
 
