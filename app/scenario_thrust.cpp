@@ -108,6 +108,14 @@ ThrustConfig read_thrust(const Source& source, const toml::table* table, int sat
       t.fail("coupling", "unknown coupling \"" + *coupling + "\"; valid: \"mean_direction\", \"pairwise\"");
     }
   }
+  // mean_direction is defined for the constant law only (sim/thrust.hpp): other laws default to
+  // pairwise, and asking for mean_direction with them is an error at the coupling key.
+  const bool constant_law = c.terms.size() == 1 && c.terms[0].power == 1.0;
+  if (!constant_law && c.coupling == ThrustCoupling::mean_direction) {
+    if (t.has("coupling"))
+      t.fail("coupling", "mean_direction is defined for the constant law only (one term with power 1); use \"pairwise\"");
+    c.coupling = ThrustCoupling::pairwise;
+  }
   c.direction_noise = t.number("direction_noise").value_or(c.direction_noise);
   if (!(c.direction_noise >= 0.0 && c.direction_noise < 1.0)) {
     t.fail("direction_noise", "must be a fraction in [0, 1), got " + to_text(c.direction_noise));
