@@ -110,7 +110,7 @@ ThrustConfig read_thrust(const Source& source, const toml::table* table, int sat
   }
   // mean_direction is defined for the constant law only (sim/thrust.hpp): other laws default to
   // pairwise, and asking for mean_direction with them is an error at the coupling key.
-  const bool constant_law = c.terms.size() == 1 && c.terms[0].power == 1.0;
+  const bool constant_law = c.terms.empty() || (c.terms.size() == 1 && c.terms[0].power == 1.0);
   if (!constant_law && c.coupling == ThrustCoupling::mean_direction) {
     if (t.has("coupling"))
       t.fail("coupling", "mean_direction is defined for the constant law only (one term with power 1); use \"pairwise\"");
