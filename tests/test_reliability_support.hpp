@@ -69,6 +69,15 @@ inline int signal_after(pid_t pid, std::chrono::milliseconds delay, int signal, 
   return wait_for(pid);
 }
 
+// 'path', for a shell command line (built by appending: GCC 12 warns falsely (-Wrestrict) about
+// "'" + std::string at -O2).
+inline std::string quoted(const std::filesystem::path& p) {
+  std::string q(1, '\'');
+  q += p.string();
+  q += '\'';
+  return q;
+}
+
 // The names of the files in a folder.
 inline std::set<std::string> file_names(const std::filesystem::path& folder) {
   std::set<std::string> names;
@@ -85,7 +94,10 @@ inline std::string summary_without_wall_time(const std::filesystem::path& file) 
     std::size_t end = text.find('\n', at);
     if (end == std::string::npos) end = text.size();
     const std::string line = text.substr(at, end - at);
-    if (line.find("\"wall_seconds\"") == std::string::npos) out += line + "\n";
+    if (line.find("\"wall_seconds\"") == std::string::npos) {
+      out += line;
+      out += '\n';
+    }
     at = end + 1;
   }
   return out;

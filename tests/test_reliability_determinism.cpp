@@ -1,0 +1,85 @@
+// The determinism contract (docs/RELIABILITY.md, "Determinism"), on one machine and build: the
+// same inputs give the same bytes across runs, with and without checkpoints (many of them), with
+// the render pipeline's threads or the sequential loop, and with or without rendering
+// (render --timeseries against run). The neighbouring tests cover the rest: test_render_pipeline
+// (MP4 of the pipeline = MP4 of the sequential loop), test_state_hash (replay hashes).
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+
+#include "test_reliability_support.hpp"
+
+namespace ff::test {
+namespace {
+
+std::string scenario(const std::string& method, double duration_tu, double sample_tu) {
+  return "title = \"determinism\"\n[model]\ngravity = \"j2\"\n[thrust]\nepsilon = 1e-6\nthrusters = \"all\"\n"
+         "coupling = \"mean_direction\"\n[formation]\nsatellites = 3\na_km = 7000.0\ndelta_a_km = 1.0\ne = 0.01\ni_deg = 30.0\n"
+         "[integrator]\nmethod = \"" +
+         method + "\"\n[run]\nduration_tu = " + std::to_string(duration_tu) + "\nsample_tu = " + std::to_string(sample_tu) + "\n";
+}
+
+// The bytes of every file of a folder, by name.
+std::map<std::string, std::string> folder_bytes(const std::filesystem::path& folder) {
+  std::map<std::string, std::string> bytes;
+  for (const auto& name : file_names(folder)) bytes[name] = read_text(folder / name);
+  return bytes;
+}
+
+void run_is_reproducible(const std::string& method) {
+  TempDir dir;
+  write_text(dir / "s.toml", scenario(method, 1000.0, 0.5));
+  const std::string s = quoted(dir / "s.toml");
+  ASSERT_EQ(run_formflight("run " + s + " --out '" + (dir / "a").string() + "' --quiet").exit_code, 0);
+  ASSERT_EQ(run_formflight("run " + s + " --out '" + (dir / "b").string() + "' --quiet").exit_code, 0);
+  // A checkpoint every millisecond (hundreds of them): saving must not perturb a bit.
+  ASSERT_EQ(run_formflight("run " + s + " --out '" + (dir / "c").string() + "' --quiet --checkpoint-every 1e-3").exit_code, 0);
+  const std::string csv = read_text(dir / "a" / "timeseries.csv");
+  EXPECT_GT(csv.size(), 50000u);
+  EXPECT_TRUE(csv == read_text(dir / "b" / "timeseries.csv"));
+  EXPECT_TRUE(csv == read_text(dir / "c" / "timeseries.csv"));
+  const std::string summary = summary_without_wall_time(dir / "a" / "summary.json");
+  EXPECT_EQ(summary, summary_without_wall_time(dir / "b" / "summary.json"));
+  EXPECT_EQ(summary, summary_without_wall_time(dir / "c" / "summary.json"));
+}
+
+TEST(Determinism, RunGivesTheSameBytesWithAndWithoutCheckpointsGaussJackson) { run_is_reproducible("gauss_jackson8"); }
+TEST(Determinism, RunGivesTheSameBytesWithAndWithoutCheckpointsDop853) { run_is_reproducible("dop853"); }
+
+TEST(Determinism, RenderGivesTheSameBytesWithAnyThreadingAndMatchesRun) {
+  TempDir dir;
+  // 16 frames 0.5 tu apart: the run samples exactly the frame times (0 .. 7.5 tu).
+  write_text(dir / "s.toml", scenario("gauss_jackson8", 7.5, 0.5));
+  const std::string s = quoted(dir / "s.toml");
+  const std::string options = " --frames 16 --time-per-frame 0.5 --size 160x90 --quiet";
+  const auto render = [&](const std::string& name, const std::string& extra) {
+    const auto r = run_formflight("render " + s + " --out '" + (dir / name).string() + "'" + options + extra);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  };
+  render("png_pipeline", " --timeseries '" + (dir / "render.csv").string() + "'");
+  render("png_sequential", " --sequential");
+  render("png_again", "");
+  render("a.mp4", "");
+  render("b.mp4", "");
+  const auto frames = folder_bytes(dir / "png_pipeline");
+  EXPECT_EQ(frames.size(), 16u);
+  EXPECT_TRUE(frames == folder_bytes(dir / "png_sequential"));
+  EXPECT_TRUE(frames == folder_bytes(dir / "png_again"));
+  EXPECT_TRUE(read_text(dir / "a.mp4") == read_text(dir / "b.mp4"));
+  ASSERT_EQ(run_formflight("run " + s + " --out '" + (dir / "run").string() + "' --quiet").exit_code, 0);
+  EXPECT_TRUE(read_text(dir / "render.csv") == read_text(dir / "run" / "timeseries.csv"));
+}
+
+TEST(Determinism, ComparisonSeesAnotherScenario) {
+  // Designed to fail: another sampling gives other bytes, so the equalities above can fail.
+  TempDir dir;
+  write_text(dir / "a.toml", scenario("dop853", 100.0, 0.5));
+  write_text(dir / "b.toml", scenario("dop853", 100.0, 0.25));
+  ASSERT_EQ(run_formflight("run '" + (dir / "a.toml").string() + "' --out '" + (dir / "a").string() + "' --quiet").exit_code, 0);
+  ASSERT_EQ(run_formflight("run '" + (dir / "b.toml").string() + "' --out '" + (dir / "b").string() + "' --quiet").exit_code, 0);
+  EXPECT_NE(summary_without_wall_time(dir / "a" / "summary.json"), summary_without_wall_time(dir / "b" / "summary.json"));
+}
+
+}  // namespace
+}  // namespace ff::test
