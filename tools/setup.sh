@@ -12,6 +12,7 @@ packages=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev libglm-dev libstb-dev libimgui-dev
   xplanet-images fonts-dejavu-core
+  clang libclang-rt-14-dev
 )
 
 missing=()
