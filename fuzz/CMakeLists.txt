@@ -23,9 +23,13 @@ target_link_libraries(formflight_fuzz_deps INTERFACE formflight_app_core formfli
 set(regression_args "")
 foreach(source IN LISTS fuzz_targets)
   get_filename_component(name ${source} NAME_WE)
-  set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${FUZZ_SEEDS_${name}})
-  foreach(folder IN LISTS seeds ITEMS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
-    list(APPEND regression_args "${name}=${folder}")
+  # The folders that exist (libFuzzer stops at a missing one): own corpus, shared seeds, regressions.
+  set(seeds "")
+  foreach(folder IN ITEMS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${FUZZ_SEEDS_${name}} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
+    if(IS_DIRECTORY ${folder})
+      list(APPEND seeds ${folder})
+      list(APPEND regression_args "${name}=${folder}")
+    endif()
   endforeach()
   if(FORMFLIGHT_FUZZ)
     add_executable(fuzz_${name} ${source})
@@ -43,7 +47,7 @@ foreach(source IN LISTS fuzz_targets)
                      -max_len=${max_len} -print_final_stats=1
                      -dict=${CMAKE_CURRENT_SOURCE_DIR}/dictionaries/${name}.dict
                      -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/artifacts-${name}/
-                     ${work} ${seeds} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
+                     ${work} ${seeds})
     set_tests_properties(fuzz_${name}_short PROPERTIES LABELS fuzz TIMEOUT 600)
   endif()
 endforeach()

@@ -212,6 +212,15 @@ class GfcParser {
     if (degree_ > file_max_degree_)
       fail(max_degree_line_, max_degree_column_,
            "requested degree " + std::to_string(degree_) + " exceeds the field's max_degree " + std::to_string(file_max_degree_));
+    // Before allocating for max_degree: a file too short to hold its rows is refused, so that a
+    // small damaged file cannot demand gigabytes (degree 20000 needs 2e8 coefficients). The
+    // shortest data line is "gfc n m C S" with one-digit fields: 11 characters.
+    constexpr std::size_t kShortestDataLine = 11;
+    const std::size_t rows = GravityField::size_for_degree(file_max_degree_) - GravityField::size_for_degree(1);
+    if (file_max_degree_ >= 2 && rows > text_.size() / kShortestDataLine)
+      fail(max_degree_line_, max_degree_column_,
+           "max_degree " + std::to_string(file_max_degree_) + " needs " + std::to_string(rows) +
+               " coefficient lines, more than this file of " + std::to_string(text_.size()) + " bytes can hold (truncated?)");
     kept_degree_ = degree_ >= 0 ? degree_ : file_max_degree_;
     field_.max_degree = kept_degree_;
     field_.c.assign(GravityField::size_for_degree(kept_degree_), 0.0);
