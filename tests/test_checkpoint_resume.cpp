@@ -30,10 +30,18 @@ struct Chain {
   int resumes = 0;  // sessions that started from a checkpoint
 };
 
-// Runs until complete, killing session i after delays[i] (a fresh start when no checkpoint exists).
-Chain run_with_kills(const std::filesystem::path& scenario, const std::filesystem::path& out,
-                     const std::vector<std::chrono::milliseconds>& delays, const std::filesystem::path& log) {
+// A kill point: once the partial CSV holds `fraction` of the final size (0: at once), wait
+// `extra` more, then SIGKILL.
+struct KillPoint {
+  double fraction;
+  std::chrono::milliseconds extra;
+};
+
+// Runs until complete, killing session i at points[i] (a fresh start when no checkpoint exists).
+Chain run_with_kills(const std::filesystem::path& scenario, const std::filesystem::path& out, std::uintmax_t final_bytes,
+                     const std::vector<KillPoint>& points, const std::filesystem::path& log) {
   Chain chain;
+  const auto partial = out / "timeseries.csv.partial";
   for (std::size_t session = 0;; ++session) {
     const bool resume = std::filesystem::exists(out / "checkpoint.ffck");
     std::vector<std::string> args = resume ? std::vector<std::string>{"run", "--resume", out.string()}
@@ -41,9 +49,10 @@ Chain run_with_kills(const std::filesystem::path& scenario, const std::filesyste
     for (const char* a : {"--quiet", "--checkpoint-every", "0.01"}) args.push_back(a);
     chain.resumes += resume;
     const pid_t pid = spawn_formflight(args, log);
-    if (session < delays.size()) {
+    if (session < points.size()) {
+      const auto threshold = static_cast<std::uintmax_t>(points[session].fraction * static_cast<double>(final_bytes));
       bool hit = false;
-      const int rc = signal_after(pid, delays[session], SIGKILL, hit);
+      const int rc = signal_when(pid, [&] { return size_or_zero(partial) >= threshold; }, points[session].extra, SIGKILL, hit);
       if (hit) {
         ++chain.kills;
         continue;
@@ -70,12 +79,15 @@ void kill_and_resume(const std::string& method) {
   write_text(scenario, triangle(method));
   const auto log = dir / "log";
   ASSERT_EQ(run_formflight("run '" + scenario.string() + "' --out '" + (dir / "reference").string() + "' --quiet").exit_code, 0);
-  // Kill points: early (start-up, maybe before the first checkpoint), mid-run and late, each
-  // counted from the start of its own session.
-  const Chain chain = run_with_kills(scenario, dir / "out", {25ms, 60ms, 110ms, 40ms, 170ms, 90ms}, log);
+  // Kill points: at start-up (before any checkpoint), then spread over the run by progress, each
+  // a few milliseconds after the threshold so that kills fall at arbitrary instructions (inside a
+  // step, a CSV write, a checkpoint's rename...).
+  const std::uintmax_t final_bytes = size_or_zero(dir / "reference" / "timeseries.csv");
+  const Chain chain = run_with_kills(scenario, dir / "out", final_bytes,
+                                     {{0.0, 5ms}, {0.12, 3ms}, {0.3, 17ms}, {0.45, 1ms}, {0.6, 29ms}, {0.8, 8ms}, {0.95, 0ms}}, log);
   expect_same_outputs(dir / "reference", dir / "out");
-  EXPECT_GE(chain.kills, 4) << "the run ended before most kills: the kill points test nothing";
-  EXPECT_GE(chain.resumes, 3);
+  EXPECT_GE(chain.kills, 5) << "the run ended before most kills: the kill points test nothing";
+  EXPECT_GE(chain.resumes, 4);
   std::printf("%s: %d kills, %d resumes from a checkpoint\n", method.c_str(), chain.kills, chain.resumes);
 }
 
@@ -103,10 +115,13 @@ void interrupt_then_resume(int signal, int expected_exit) {
   const auto log = dir / "log";
   ASSERT_EQ(run_formflight("run '" + scenario.string() + "' --out '" + (dir / "reference").string() + "' --quiet").exit_code, 0);
   // --checkpoint-every 0: the only checkpoint is the one the signal asks for.
+  // The signal comes once the first 1 MiB block of rows is on disk (the handlers are installed
+  // before the partial file exists), whatever the machine's load.
   bool hit = false;
-  const int rc = signal_after(
+  const auto partial = dir / "out" / "timeseries.csv.partial";
+  const int rc = signal_when(
       spawn_formflight({"run", scenario.string(), "--out", (dir / "out").string(), "--quiet", "--checkpoint-every", "0"}, log),
-      150ms, signal, hit);
+      [&] { return size_or_zero(partial) >= (1u << 20); }, 0ms, signal, hit);
   ASSERT_TRUE(hit);
   EXPECT_EQ(rc, expected_exit) << read_text(log);
   EXPECT_NE(read_text(log).find("formflight run --resume " + (dir / "out").string()), std::string::npos) << read_text(log);
@@ -133,9 +148,10 @@ TEST(CheckpointResume, DamagedOrMissingCheckpointIsRefused) {
   const auto scenario = dir / "triangle.toml";
   write_text(scenario, triangle("dop853"));
   bool hit = false;
-  signal_after(spawn_formflight({"run", scenario.string(), "--out", (dir / "out").string(), "--quiet", "--checkpoint-every", "0"},
-                                dir / "log"),
-               100ms, SIGTERM, hit);
+  const auto partial = dir / "out" / "timeseries.csv.partial";
+  signal_when(spawn_formflight({"run", scenario.string(), "--out", (dir / "out").string(), "--quiet", "--checkpoint-every", "0"},
+                               dir / "log"),
+              [&] { return size_or_zero(partial) >= (1u << 20); }, 0ms, SIGTERM, hit);
   ASSERT_TRUE(hit);
   const auto file = dir / "out" / "checkpoint.ffck";
   std::string bytes = read_text(file);

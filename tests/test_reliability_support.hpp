@@ -78,6 +78,29 @@ inline std::string quoted(const std::filesystem::path& p) {
   return q;
 }
 
+// Sends `signal` once `ready()` holds (polled every millisecond) and `extra` more has passed,
+// unless the child has ended by then. Kill points tied to the child's progress rather than to
+// wall time alone stay meaningful on a loaded machine.
+template <typename Ready>
+int signal_when(pid_t pid, Ready ready, std::chrono::milliseconds extra, int signal, bool& hit) {
+  int status = 0;
+  for (;;) {
+    if (::waitpid(pid, &status, WNOHANG) == pid) {
+      hit = false;
+      return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    }
+    if (ready()) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return signal_after(pid, extra, signal, hit);
+}
+
+inline std::uintmax_t size_or_zero(const std::filesystem::path& file) {
+  std::error_code ec;
+  const auto n = std::filesystem::file_size(file, ec);
+  return ec ? 0 : n;
+}
+
 // The names of the files in a folder.
 inline std::set<std::string> file_names(const std::filesystem::path& folder) {
   std::set<std::string> names;
