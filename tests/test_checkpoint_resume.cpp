@@ -108,12 +108,15 @@ TEST(CheckpointResume, ComparisonRejectsADifferentRun) {
   EXPECT_NE(read_text(dir / "a" / "timeseries.csv"), read_text(dir / "b" / "timeseries.csv"));
 }
 
-void interrupt_then_resume(int signal, int expected_exit) {
+// compare: also check the resumed outputs against an uninterrupted run (once is enough: the
+// SIGKILL tests above do it at many more points).
+void interrupt_then_resume(int signal, int expected_exit, bool compare) {
   TempDir dir;
   const auto scenario = dir / "triangle.toml";
   write_text(scenario, triangle("dop853"));
   const auto log = dir / "log";
-  ASSERT_EQ(run_formflight("run '" + scenario.string() + "' --out '" + (dir / "reference").string() + "' --quiet").exit_code, 0);
+  if (compare)
+    ASSERT_EQ(run_formflight("run '" + scenario.string() + "' --out '" + (dir / "reference").string() + "' --quiet").exit_code, 0);
   // --checkpoint-every 0: the only checkpoint is the one the signal asks for.
   // The signal comes once the first 1 MiB block of rows is on disk (the handlers are installed
   // before the partial file exists), whatever the machine's load.
@@ -137,11 +140,11 @@ void interrupt_then_resume(int signal, int expected_exit) {
 
   const auto resumed = run_formflight("run --resume '" + (dir / "out").string() + "' --quiet");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  expect_same_outputs(dir / "reference", dir / "out");
+  if (compare) expect_same_outputs(dir / "reference", dir / "out");
 }
 
-TEST(CheckpointResume, SigtermCheckpointsAndTellsHowToResume) { interrupt_then_resume(SIGTERM, 128 + SIGTERM); }
-TEST(CheckpointResume, SigintCheckpointsAndTellsHowToResume) { interrupt_then_resume(SIGINT, 128 + SIGINT); }
+TEST(CheckpointResume, SigtermCheckpointsAndTellsHowToResume) { interrupt_then_resume(SIGTERM, 128 + SIGTERM, true); }
+TEST(CheckpointResume, SigintCheckpointsAndTellsHowToResume) { interrupt_then_resume(SIGINT, 128 + SIGINT, false); }
 
 TEST(CheckpointResume, DamagedOrMissingCheckpointIsRefused) {
   TempDir dir;
