@@ -115,8 +115,9 @@ void interrupt_then_resume(int signal, int expected_exit, bool compare) {
   const auto scenario = dir / "triangle.toml";
   write_text(scenario, triangle("dop853"));
   const auto log = dir / "log";
-  if (compare)
+  if (compare) {
     ASSERT_EQ(run_formflight("run '" + scenario.string() + "' --out '" + (dir / "reference").string() + "' --quiet").exit_code, 0);
+  }
   // --checkpoint-every 0: the only checkpoint is the one the signal asks for.
   // The signal comes once the first 1 MiB block of rows is on disk (the handlers are installed
   // before the partial file exists), whatever the machine's load.
