@@ -112,6 +112,16 @@ int render_animation(const RenderOptions& o) {
     std::fprintf(stderr, "%s: output exists (use --force to overwrite)\n", out.c_str());
     return kExitBadInput;
   }
+  // The other outputs obey the same rule.
+  std::error_code ignored;
+  if (!o.force && !o.frames_dir.empty() && std::filesystem::exists(o.frames_dir) && !std::filesystem::is_empty(o.frames_dir, ignored)) {
+    std::fprintf(stderr, "%s: output exists (use --force to overwrite)\n", o.frames_dir.c_str());
+    return kExitBadInput;
+  }
+  if (!o.force && !o.timeseries.empty() && std::filesystem::exists(o.timeseries)) {
+    std::fprintf(stderr, "%s: output exists (use --force to overwrite)\n", o.timeseries.c_str());
+    return kExitBadInput;
+  }
 
   try {
     // Snapshots on a lattice fine enough for trails; every sub-th one is a frame.

@@ -122,6 +122,27 @@ TEST(LimitsInputs, AbsurdRenderOptionsExitTwo) {
   for (const auto& [options, message] : cases) expect_refused("render", {{options, tandem(), message}}, options);
 }
 
+TEST(LimitsInputs, EveryRenderOutputNeedsForceToBeReplaced) {
+  // --out, --frames-dir and --timeseries alike: an existing output is never overwritten silently.
+  TempDir dir;
+  write_text(dir / "s.toml", tandem());
+  write_text(dir / "old.csv", "previous\n");
+  std::filesystem::create_directories(dir / "frames");
+  write_text(dir / "frames" / "keep.txt", "previous\n");
+  const std::string base = "render " + quoted(dir / "s.toml") + " --out " + quoted(dir / "v.mp4") + " --size 64x64 --frames 2 --quiet";
+  const auto a = run_formflight(base + " --timeseries " + quoted(dir / "old.csv"));
+  EXPECT_EQ(a.exit_code, 2);
+  EXPECT_NE(a.err.find("old.csv: output exists (use --force to overwrite)"), std::string::npos) << a.err;
+  const auto b = run_formflight(base + " --frames-dir " + quoted(dir / "frames"));
+  EXPECT_EQ(b.exit_code, 2);
+  EXPECT_NE(b.err.find("output exists"), std::string::npos) << b.err;
+  EXPECT_EQ(read_text(dir / "old.csv"), "previous\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "v.mp4"));
+  const auto forced = run_formflight(base + " --timeseries " + quoted(dir / "old.csv") + " --force");
+  EXPECT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_NE(read_text(dir / "old.csv"), "previous\n");
+}
+
 TEST(LimitsInputs, CheckRejectsAnAcceptedValue) {
   // Designed to fail: a sane scenario is not refused, so expect_refused's checks can fail.
   TempDir dir;
