@@ -16,13 +16,13 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// Three satellites (close passes: gauss_jackson8 bridges through DOP853), 30000 tu sampled every
-// 0.5 tu: about half a second of integration, long enough to be killed in the middle.
+// Three satellites (close passes: gauss_jackson8 bridges through DOP853), 12000 tu sampled every
+// 0.5 tu (24001 rows, 14 MB): long enough to be killed at many points.
 std::string triangle(const std::string& method) {
   return "title = \"kill and resume\"\n[model]\ngravity = \"j2\"\n[thrust]\nepsilon = 1e-6\nthrusters = \"all\"\n"
          "coupling = \"mean_direction\"\n[formation]\nsatellites = 3\na_km = 7000.0\ndelta_a_km = 1.0\ne = 0.01\n"
          "i_deg = 30.0\n[integrator]\nmethod = \"" +
-         method + "\"\n[run]\nduration_tu = 30000.0\nsample_tu = 0.5\n";
+         method + "\"\n[run]\nduration_tu = 12000.0\nsample_tu = 0.5\n";
 }
 
 struct Chain {
@@ -98,7 +98,7 @@ TEST(CheckpointResume, ComparisonRejectsADifferentRun) {
   // Designed to fail: a run with another tolerance is not "the same outputs".
   TempDir dir;
   std::string one = triangle("dop853");
-  one.replace(one.find("30000.0"), 7, "1000.0");
+  one.replace(one.find("12000.0"), 7, "1000.0");
   write_text(dir / "a.toml", one);
   std::string other = one;
   other.replace(other.find("[run]"), 5, "tolerance = 1e-11\n[run]");

@@ -21,9 +21,10 @@ if ! cmake --build "$dir" --parallel "$jobs" >"$dir/build.log" 2>&1; then
   echo "ci_reliability: sanitizer build failed (log: $dir/build.log)" >&2
   exit 1
 fi
-# detect_leaks=0: Mesa's llvmpipe and the driver loader keep their allocations until exit
-# (docs/RELIABILITY.md, "Sanitizers"); every other ASan and UBSan check stays on.
-export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+# LeakSanitizer is on; tools/lsan.supp suppresses only what Mesa (OSMesa, EGL, llvmpipe) keeps
+# until exit (docs/RELIABILITY.md, "Sanitizers and CI").
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+export LSAN_OPTIONS="suppressions=$PWD/tools/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 ctest --test-dir "$dir" -LE 'long|fuzz' --output-on-failure -j1
 ctest --test-dir "$dir" -L fuzz --output-on-failure -j"$jobs"
