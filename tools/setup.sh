@@ -14,6 +14,7 @@ packages=(
   xplanet-images fonts-dejavu-core
   libplplot-dev plplot-driver-cairo
   libcpp-httplib-dev libturbojpeg0-dev libglfw3-dev
+  clang libclang-rt-14-dev
 )
 
 missing=()
