@@ -99,7 +99,8 @@ HillFrame barycentre_frame(const FormationState& s) {
 
 }  // namespace
 
-ExperimentResult run_experiment(const ExperimentSpec& spec, const std::function<void(double)>& progress) {
+ExperimentResult run_experiment(const ExperimentSpec& spec, const std::function<void(double)>& progress,
+                                const std::function<bool()>& stop_requested) {
   const auto wall_start = std::chrono::steady_clock::now();
   if (!(spec.fine_sample_tu > 0.0) || !(spec.sample_tu >= spec.fine_sample_tu))
     throw std::invalid_argument("experiment " + spec.id + ": need 0 < fine_sample_tu <= sample_tu");
@@ -128,6 +129,10 @@ ExperimentResult run_experiment(const ExperimentSpec& spec, const std::function<
   out.pair_distance_max_km = 0.0;
 
   for (long long k = 0; k <= fine_count; ++k) {
+    if (stop_requested && k % 100 == 0 && stop_requested()) {
+      out.status = "interrupted";
+      return out;
+    }
     // Time from the counter (no accumulated sum); the last sample exactly at the duration.
     const double t = k == fine_count ? spec.duration_tu : static_cast<double>(k) * spec.fine_sample_tu;
     const RunStatus status = sim.advance_to(t);

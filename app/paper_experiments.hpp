@@ -64,7 +64,10 @@ struct ExperimentResult {
 };
 
 // Runs one experiment. progress(fraction in [0, 1]) is called now and then from this thread.
-ExperimentResult run_experiment(const ExperimentSpec& spec, const std::function<void(double)>& progress);
+// stop_requested (if set) is polled every 100 fine samples; when it returns true the experiment
+// ends early with status "interrupted" (its partial result is not meant to be used).
+ExperimentResult run_experiment(const ExperimentSpec& spec, const std::function<void(double)>& progress,
+                                const std::function<bool()>& stop_requested = {});
 
 // The experiment list of `formflight paper` (quick: shorter spans, same experiments).
 std::vector<ExperimentSpec> paper_experiments(bool quick);

@@ -15,6 +15,9 @@ struct PaperOptions {
   bool force = false;  // allow a non-empty out_dir (known files are replaced)
   int jobs = 0;        // worker threads; <= 0: std::thread::hardware_concurrency()
   bool quiet = false;  // no progress lines on stderr
+  // Continue the interrupted run whose folder is out_dir: experiments with a checkpoint in
+  // out_dir/checkpoint/ are not run again; quick is taken from the checkpoint.
+  bool resume = false;
 };
 
 // A user error: non-empty output folder without force, missing plot driver.
@@ -23,13 +26,25 @@ class PaperInputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// SIGINT or SIGTERM arrived: the finished experiments are kept in out_dir/checkpoint/.
+class PaperInterrupted : public std::runtime_error {
+ public:
+  PaperInterrupted(int signal, std::size_t finished, std::size_t total)
+      : std::runtime_error("interrupted"), signal(signal), finished(finished), total(total) {}
+  int signal;
+  std::size_t finished, total;
+};
+
 struct PaperOutcome {
   ReportInput report;
   double wall_seconds = 0.0;
   int jobs = 1;
 };
 
-// Throws PaperInputError, IoError (app/atomic_file.hpp) or what an experiment throws.
+// Each finished experiment is checkpointed (app/paper_checkpoint.hpp); the checkpoints are removed
+// once the report is written. Throws PaperInputError, PaperInterrupted, CheckpointError (a
+// resume whose checkpoints are missing, damaged or of other inputs), IoError
+// (app/atomic_file.hpp) or what an experiment throws.
 PaperOutcome run_paper(const PaperOptions& options);
 
 }  // namespace ff::paper
