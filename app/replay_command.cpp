@@ -1,12 +1,19 @@
 // `formflight replay FILE.replay --out DIR|FILE.mp4`: plays a replay file headless
 // (docs/REPLAY.md). Bad lines are reported before anything runs (exit 2, no output).
+// `formflight replay --resume DIR`: continues a replay into a PNG folder that was interrupted
+// (SIGINT/SIGTERM: exit 130/143 after a checkpoint) or killed (app/replay_checkpoint.hpp).
+#include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "app/atomic_file.hpp"
 #include "app/commands.hpp"
+#include "app/checkpoint_file.hpp"
+#include "app/checkpoint_signals.hpp"
 #include "app/frame_size.hpp"
+#include "app/replay_checkpoint.hpp"
 #include "app/replay_parser.hpp"
 #include "app/replay_runner.hpp"
 #include "app/replay_timeline.hpp"
@@ -22,10 +29,44 @@ struct ReplayCommandOptions {
   bool hash = false;
   ReplayRunOptions run;
   std::string out, frames_dir, record;
+  std::string resume;              // --resume DIR
+  double checkpoint_every_s = 10;  // wall seconds between checkpoints (PNG output); 0: every frame
 };
 
-int replay(const ReplayCommandOptions& o) {
+bool is_video_path(const std::string& out) { return std::filesystem::path(out).extension() == ".mp4"; }
+
+int replay(const ReplayCommandOptions& given) {
+  ReplayCommandOptions o = given;
   ReplayTimeline timeline;
+  ReplayCheckpointState resumed;
+  std::uint64_t checkpoint_hash = 0;
+  const bool resuming = !o.resume.empty();
+  try {
+    if (resuming) {
+      if (!o.out.empty() && o.out != o.resume) throw std::invalid_argument("--out and --resume name different folders");
+      resumed = read_replay_checkpoint(o.resume, checkpoint_hash);
+      if (!o.file.empty() && o.file != resumed.options.file)
+        throw std::invalid_argument("the checkpoint in " + o.resume + " is of " + resumed.options.file + ", not " + o.file);
+      // The output is the checkpoint's: the options that shape it come from there.
+      o.out = o.resume;
+      o.file = resumed.options.file;
+      o.size = resumed.options.size;
+      o.frames = resumed.options.frames;
+      o.frames_dir = resumed.options.frames_dir;
+      o.record = resumed.options.record;
+      o.run.gl = resumed.options.gl;
+    } else {
+      if (o.file.empty()) throw std::invalid_argument("a replay file is required (or --resume DIR)");
+      if (o.out.empty()) throw std::invalid_argument("--out DIR|FILE.mp4 is required (or --resume DIR)");
+    }
+    if (!(o.checkpoint_every_s >= 0.0)) throw std::invalid_argument("--checkpoint-every must be >= 0 seconds");
+  } catch (const CheckpointError& e) {
+    std::fprintf(stderr, "formflight replay: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "formflight replay: %s\n", e.what());
+    return kExitBadInput;
+  }
   ReplayRunOptions run = o.run;
   run.out = o.out;
   run.frames_dir = o.frames_dir;
@@ -35,16 +76,54 @@ int replay(const ReplayCommandOptions& o) {
     if (!o.size.empty()) size = parse_frame_size(o.size);
     timeline = resolve_replay(parse_replay_file(o.file), asset_directory(), size,
                               o.frames > 0 ? std::optional<long long>(o.frames) : std::nullopt);
-    check_replay_outputs(timeline, run);
+    if (resuming)
+      require_same_inputs({"replay", checkpoint_hash, o.file, ""}, replay_input_hash(timeline),
+                          replay_checkpoint_path(o.resume));
+    else
+      check_replay_outputs(timeline, run);
   } catch (const SourceError& e) {
     std::fprintf(stderr, "%s\n", e.what());
+    return kExitBadInput;
+  } catch (const CheckpointError& e) {
+    std::fprintf(stderr, "formflight replay: %s\n", e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "formflight replay: %s\n", e.what());
     return kExitBadInput;
   }
+  // PNG output is checkpointed (every checkpoint_every_s of wall time and on SIGINT/SIGTERM); an
+  // MP4 cannot be appended to, so MP4 output is not (docs/REPLAY.md).
+  const bool checkpointed = !is_video_path(o.out);
+  std::optional<InterruptGuard> interrupts;
+  std::uint64_t input_hash = 0;
+  ReplayCheckpointState state;
+  auto last_checkpoint = std::chrono::steady_clock::now();
+  if (checkpointed) {
+    interrupts.emplace();
+    state.options = {o.file, o.size, o.frames, o.frames_dir, o.record, o.run.gl};
+    run.resume_from = resumed.frames_done;
+    run.resume_image_hashes = resumed.image_hashes;
+    run.frame_written = [&](long long frames, const std::vector<std::uint64_t>& hashes) {
+      const int signal = InterruptGuard::interrupt_signal();
+      const auto now = std::chrono::steady_clock::now();
+      if (signal == 0 && std::chrono::duration<double>(now - last_checkpoint).count() < o.checkpoint_every_s) return;
+      if (input_hash == 0) input_hash = replay_input_hash(timeline);
+      state.frames_done = frames;
+      state.image_hashes.assign(hashes.begin(), hashes.begin() + frames);
+      write_replay_checkpoint(o.out, state, input_hash);
+      last_checkpoint = now;
+      if (signal != 0) throw ReplayInterrupted(signal, frames);
+    };
+  }
   try {
+    if (checkpointed) input_hash = replay_input_hash(timeline);
     const ReplayResult result = run_replay(timeline, run);
+    // Every frame is on disk: the checkpoint goes (a kill just before this resumes and rewrites nothing).
+    if (checkpointed) {
+      std::error_code ec;
+      std::filesystem::remove(replay_checkpoint_path(o.out), ec);
+      if (ec) throw IoError("cannot remove " + replay_checkpoint_path(o.out).string() + ": " + ec.message());
+    }
     for (const auto& w : result.warnings) std::fprintf(stderr, "formflight replay: %s\n", w.c_str());
     if (o.hash) std::fputs(hash_lines(result).c_str(), stdout);
     if (result.status != RunStatus::ok) {
@@ -53,6 +132,12 @@ int replay(const ReplayCommandOptions& o) {
       return kExitPhysicalEvent;
     }
     return kExitOk;
+  } catch (const ReplayInterrupted& e) {
+    std::fprintf(stderr,
+                 "formflight replay: interrupted after %lld frames; checkpoint written; continue with: formflight replay "
+                 "--resume %s\n",
+                 e.frames_done, o.out.c_str());
+    return 128 + e.signal;
   } catch (const ReplayError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
@@ -67,8 +152,12 @@ int replay(const ReplayCommandOptions& o) {
 void add_replay_command(CLI::App& root, int& exit_code) {
   auto o = std::make_shared<ReplayCommandOptions>();
   CLI::App* cmd = root.add_subcommand("replay", "play a replay file headless into PNG frames or an MP4 (docs/REPLAY.md)");
-  cmd->add_option("replay", o->file, "replay file")->required();
-  cmd->add_option("--out", o->out, "a folder (PNG frames and snapshots) or FILE.mp4 (snapshots beside it)")->required();
+  cmd->add_option("replay", o->file, "replay file (with --resume: the checkpoint's)");
+  cmd->add_option("--out", o->out, "a folder (PNG frames and snapshots) or FILE.mp4 (snapshots beside it)");
+  cmd->add_option("--resume", o->resume, "continue the interrupted replay into the PNG folder DIR (its checkpoint's options)");
+  cmd->add_option("--checkpoint-every", o->checkpoint_every_s,
+                  "PNG output: seconds of wall time between checkpoints (0: after every frame)")
+      ->capture_default_str();
   cmd->add_option("--frames-dir", o->frames_dir, "also write PNG frames into this folder");
   cmd->add_option("--record", o->record, "write the normalized timeline of what was applied (a replay file)");
   cmd->add_flag("--hash", o->hash, "print the simulation and image hash of every frame on stdout");

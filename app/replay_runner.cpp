@@ -28,18 +28,29 @@ using Kind = ReplayStatement::Kind;
 bool is_video(const fs::path& p) { return p.extension() == ".mp4"; }
 fs::path snapshot_folder(const fs::path& out) { return is_video(out) ? out.parent_path() : out; }
 
-// Every frame on its way to the output: its image hash, and the snapshots taken of it.
+// Every frame on its way to the output: its image hash, and the snapshots taken of it. On a
+// resume, the frames already on disk are only hashed and checked (ReplayRunOptions::resume_from).
 class FrameTap final : public FrameSink {
  public:
-  FrameTap(std::unique_ptr<FrameSink> inner, std::map<long long, std::vector<fs::path>> snapshots)
-      : inner_(std::move(inner)), snapshots_(std::move(snapshots)) {}
+  FrameTap(std::unique_ptr<FrameSink> inner, std::map<long long, std::vector<fs::path>> snapshots,
+           const ReplayRunOptions& options)
+      : inner_(std::move(inner)), snapshots_(std::move(snapshots)), options_(options) {}
   void write(const std::uint8_t* rgba) override {
     const std::size_t bytes = static_cast<std::size_t>(width_px()) * height_px() * 4;
     hashes_.push_back(image_hash({rgba, bytes}));
+    if (frames_ < options_.resume_from) {
+      const auto q = static_cast<std::size_t>(frames_);
+      if (q >= options_.resume_image_hashes.size() || options_.resume_image_hashes[q] != hashes_.back())
+        throw ReplayDiverged("replay diverged at frame " + std::to_string(frames_) +
+                             ": the resumed run draws another image than the one written before the checkpoint");
+      ++frames_;
+      return;
+    }
     if (const auto it = snapshots_.find(frames_); it != snapshots_.end())
       for (const fs::path& path : it->second) write_png(path, width_px(), height_px(), rgba);
     inner_->write(rgba);
     ++frames_;
+    if (options_.frame_written) options_.frame_written(frames_, hashes_);
   }
   void finish() override { inner_->finish(); }
   long long frames_written() const override { return frames_; }
@@ -50,6 +61,7 @@ class FrameTap final : public FrameSink {
  private:
   std::unique_ptr<FrameSink> inner_;
   std::map<long long, std::vector<fs::path>> snapshots_;
+  const ReplayRunOptions& options_;
   std::vector<std::uint64_t> hashes_;
   long long frames_ = 0;
 };
@@ -263,13 +275,14 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
     sinks.push_back(std::move(writer));
   } else {
     fs::create_directories(o.out);
-    sinks.push_back(std::make_unique<PngSequenceWriter>(o.out, view.width_px, view.height_px));
+    sinks.push_back(std::make_unique<PngSequenceWriter>(o.out, view.width_px, view.height_px, "frame_%06d.png", o.resume_from));
   }
   if (!o.frames_dir.empty()) {
     fs::create_directories(o.frames_dir);
-    sinks.push_back(std::make_unique<PngSequenceWriter>(o.frames_dir, view.width_px, view.height_px));
+    sinks.push_back(
+        std::make_unique<PngSequenceWriter>(o.frames_dir, view.width_px, view.height_px, "frame_%06d.png", o.resume_from));
   }
-  FrameTap tap(std::make_unique<FrameSinks>(std::move(sinks)), std::move(snapshots));
+  FrameTap tap(std::make_unique<FrameSinks>(std::move(sinks)), std::move(snapshots), o);
 
   std::vector<ScheduledChange> first;
   if (ParameterChange c = script_changes(0, {}); !c.empty()) first.push_back({0, std::move(c)});

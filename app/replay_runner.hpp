@@ -13,6 +13,7 @@
 //   - the frame's image goes to the output, its snapshots (NAME.png) and its image hash.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -38,6 +39,16 @@ struct ReplayRunOptions {
   std::string gl = "automatic";      // osmesa | egl | automatic
   int crf = 18;
   std::string preset = "veryfast";
+  // Checkpoints (PNG output only; docs/REPLAY.md, "Interrupting and resuming"). frame_written is
+  // called on the thread that writes the frames, after frame `frames - 1` and everything before
+  // it is on disk, with the image hashes of frames 0..frames - 1; it may throw to stop the run.
+  std::function<void(long long frames, const std::vector<std::uint64_t>& image_hashes)> frame_written;
+  // A resume: frames 0..resume_from - 1 are on disk already. They are computed and drawn again
+  // (so that the simulation, the trails, the Hill panel, the strip chart and the overlay's widgets
+  // are exactly as in an uninterrupted run), their image hashes checked against
+  // resume_image_hashes (ReplayDiverged on a difference), and not written again.
+  long long resume_from = 0;
+  std::vector<std::uint64_t> resume_image_hashes;
 };
 
 struct ReplayFrameHash {
