@@ -46,6 +46,9 @@ void check_output_folder(const PaperOptions& o) {
   }
   if (fs::exists(o.out_dir, ec)) {
     if (!fs::is_directory(o.out_dir, ec)) throw PaperInputError(o.out_dir.string() + " exists and is not a folder");
+    if (!o.force && fs::exists(checkpoint_folder(o.out_dir) / "paper.ffck", ec))
+      throw PaperInputError(o.out_dir.string() + " holds an interrupted run (continue with: formflight paper --resume " +
+                            o.out_dir.string() + ", or start again with --force)");
     if (!o.force && !fs::is_empty(o.out_dir, ec))
       throw PaperInputError(o.out_dir.string() + " is not empty (use --force to replace its report)");
   }

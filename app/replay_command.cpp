@@ -105,6 +105,11 @@ int replay(const ReplayCommandOptions& given) {
     run.resume_image_hashes = resumed.image_hashes;
     run.frame_written = [&](long long frames, const std::vector<std::uint64_t>& hashes) {
       const int signal = InterruptGuard::interrupt_signal();
+      // While a resume only checks the frames on disk, the checkpoint on disk already covers them.
+      if (frames <= run.resume_from) {
+        if (signal != 0) throw ReplayInterrupted(signal, run.resume_from);
+        return;
+      }
       const auto now = std::chrono::steady_clock::now();
       if (signal == 0 && std::chrono::duration<double>(now - last_checkpoint).count() < o.checkpoint_every_s) return;
       if (input_hash == 0) input_hash = replay_input_hash(timeline);
@@ -117,6 +122,12 @@ int replay(const ReplayCommandOptions& given) {
   }
   try {
     if (checkpointed) input_hash = replay_input_hash(timeline);
+    if (checkpointed && !resuming) {
+      // At once, so that `--resume DIR` works from the start (a replay with no frame on disk yet
+      // just starts again) and a stale checkpoint of a --force run is replaced.
+      std::filesystem::create_directories(o.out);
+      write_replay_checkpoint(o.out, state, input_hash);
+    }
     const ReplayResult result = run_replay(timeline, run);
     // Every frame is on disk: the checkpoint goes (a kill just before this resumes and rewrites nothing).
     if (checkpointed) {
@@ -142,7 +153,12 @@ int replay(const ReplayCommandOptions& given) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "formflight replay: %s\n", e.what());
+    std::error_code ec;
+    if (checkpointed && std::filesystem::exists(replay_checkpoint_path(o.out), ec))
+      std::fprintf(stderr, "formflight replay: %s (the last checkpoint is kept: formflight replay --resume %s)\n", e.what(),
+                   o.out.c_str());
+    else
+      std::fprintf(stderr, "formflight replay: %s\n", e.what());
     return kExitFailure;
   }
 }

@@ -44,6 +44,7 @@ class FrameTap final : public FrameSink {
         throw ReplayDiverged("replay diverged at frame " + std::to_string(frames_) +
                              ": the resumed run draws another image than the one written before the checkpoint");
       ++frames_;
+      if (options_.frame_written) options_.frame_written(frames_, hashes_);
       return;
     }
     if (const auto it = snapshots_.find(frames_); it != snapshots_.end())
@@ -172,6 +173,10 @@ void check_replay_outputs(const ReplayTimeline& tl, const ReplayRunOptions& o) {
   if (o.force) return;
   const auto fail = [](const fs::path& p) { throw ReplayError(p.string(), 0, 0, "output exists (use --force to overwrite)"); };
   std::error_code ec;
+  if (fs::exists(o.out / "checkpoint.ffck", ec))
+    throw ReplayError(o.out.string(), 0, 0,
+                      "holds an interrupted replay (continue with: formflight replay --resume " + o.out.string() +
+                          ", or start again with --force)");
   if (fs::exists(o.out, ec) && (is_video(o.out) || !fs::is_directory(o.out) || !fs::is_empty(o.out))) fail(o.out);
   if (!o.frames_dir.empty() && fs::exists(o.frames_dir, ec) && !fs::is_empty(o.frames_dir)) fail(o.frames_dir);
   if (!o.record.empty() && fs::exists(o.record, ec)) fail(o.record);

@@ -41,7 +41,8 @@ struct ReplayRunOptions {
   std::string preset = "veryfast";
   // Checkpoints (PNG output only; docs/REPLAY.md, "Interrupting and resuming"). frame_written is
   // called on the thread that writes the frames, after frame `frames - 1` and everything before
-  // it is on disk, with the image hashes of frames 0..frames - 1; it may throw to stop the run.
+  // it is on disk (on a resume also for the frames only checked), with the image hashes of
+  // frames 0..frames - 1; it may throw to stop the run.
   std::function<void(long long frames, const std::vector<std::uint64_t>& image_hashes)> frame_written;
   // A resume: frames 0..resume_from - 1 are on disk already. They are computed and drawn again
   // (so that the simulation, the trails, the Hill panel, the strip chart and the overlay's widgets

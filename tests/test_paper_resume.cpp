@@ -30,6 +30,13 @@ int occurrences(const fs::path& log, const std::string& needle) {
   return n;
 }
 
+// The "resuming: N of M experiments kept" line of a log, or "fresh start".
+std::string resume_line(const fs::path& log) {
+  const std::string text = test::read_text(log);
+  const std::size_t at = text.find("resuming: ");
+  return at == std::string::npos ? "fresh start" : text.substr(at, text.find('\n', at) - at);
+}
+
 // The report's files (report.md, report.html, figures/*) of `a` equal those of `b` byte for byte;
 // `why` names the first difference.
 bool same_report(const fs::path& a, const fs::path& b, std::string& why) {
@@ -115,6 +122,13 @@ TEST_F(PaperResume, KilledAndResumedRunWritesTheSameReport) {
     EXPECT_FALSE(fs::exists(changed / "report.md"));
   }
 
+  // A fresh start into the folder is refused and points at --resume.
+  {
+    const test::ProcessResult r = test::run_formflight("paper --quick --out " + test::quoted(out));
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("formflight paper --resume"), std::string::npos) << r.err;
+  }
+
   // Session 2: resumed, SIGTERM once two more experiments are done: exit 143 and the hint.
   const fs::path log2 = dir_->path() / "log2";
   pid = test::spawn_formflight({"paper", "--resume", out_arg, "--jobs", "2"}, log2);
@@ -142,8 +156,9 @@ TEST_F(PaperResume, KilledAndResumedRunWritesTheSameReport) {
   std::string why;
   EXPECT_TRUE(same_report(out, dir_->path() / "ref", why)) << why;
   for (const fs::path& log : {log1, log2, log3, log4})
-    std::printf("%s: %d experiments started, %d done, %d figures drawn\n", log.filename().c_str(),
-                occurrences(log, "paper: start "), occurrences(log, "paper: done "), occurrences(log, "paper: figure "));
+    std::printf("%s: %d experiments started, %d done, %d figures drawn; %s\n", log.filename().c_str(),
+                occurrences(log, "paper: start "), occurrences(log, "paper: done "), occurrences(log, "paper: figure "),
+                resume_line(log).c_str());
 }
 
 // Designed to fail: the comparison must notice one changed byte in one figure.

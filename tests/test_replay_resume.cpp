@@ -100,6 +100,13 @@ TEST_F(ReplayResume, KilledAndResumedReplayWritesTheSameFramesAndHashes) {
     EXPECT_EQ(test::file_names(damaged), before);
   }
 
+  // A fresh start into the folder is refused and points at --resume.
+  {
+    const test::ProcessResult r = test::run_formflight("replay " + test::quoted(path("t.replay")) + " --quiet --out " + test::quoted(out));
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("formflight replay --resume"), std::string::npos) << r.err;
+  }
+
   // Session 2: resumed, SIGKILL once frame 110 is on disk.
   pid = test::spawn_formflight({"replay", "--resume", out_arg, "--checkpoint-every", "0", "--quiet"}, path("log2"));
   code = test::signal_when(pid, [&] { return fs::exists(frame_file(out, 110)); }, 3ms, SIGKILL, hit);
