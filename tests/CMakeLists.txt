@@ -29,8 +29,11 @@ endfunction()
 formflight_add_tests(${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp fast 300)
 formflight_add_tests(${CMAKE_CURRENT_SOURCE_DIR}/long/test_*.cpp long 7200)
 
-# The live mode's end-to-end test in headless Chromium (label "browser"; needs the packages
-# chromium and chromium-driver, which tools/setup.sh installs only with FORMFLIGHT_BROWSER_TESTS=1).
+# The live mode's end-to-end tests: headless Chromium (label "browser"; packages chromium and
+# chromium-driver) and a window under Xvfb (label "window"; xvfb, xauth, xdotool). `tools/setup.sh
+# --tests` installs those packages and configures with FORMFLIGHT_REQUIRE_E2E=ON, so that in CI a
+# missing program is a configure error rather than a test that silently does not exist.
+option(FORMFLIGHT_REQUIRE_E2E "fail the configuration when the end-to-end tests' programs are missing" OFF)
 find_program(FORMFLIGHT_CHROMIUM chromium)
 find_program(FORMFLIGHT_CHROMEDRIVER chromedriver)
 find_package(Python3 COMPONENTS Interpreter)
@@ -38,6 +41,8 @@ if(FORMFLIGHT_CHROMIUM AND FORMFLIGHT_CHROMEDRIVER AND Python3_Interpreter_FOUND
   add_test(NAME browser_live COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/live_browser.py
            --formflight $<TARGET_FILE:formflight> --chromium ${FORMFLIGHT_CHROMIUM} --chromedriver ${FORMFLIGHT_CHROMEDRIVER})
   set_tests_properties(browser_live PROPERTIES LABELS browser TIMEOUT 300)
+elseif(FORMFLIGHT_REQUIRE_E2E)
+  message(FATAL_ERROR "FORMFLIGHT_REQUIRE_E2E: chromium, chromedriver or python3 not found (tools/setup.sh --tests installs them)")
 endif()
 # `formflight live --window` under a virtual X server (label "window"; packages xvfb, xauth, xdotool).
 find_program(FORMFLIGHT_XVFB_RUN xvfb-run)
@@ -46,4 +51,6 @@ if(FORMFLIGHT_XVFB_RUN AND FORMFLIGHT_XDOTOOL AND Python3_Interpreter_FOUND)
   add_test(NAME window_live COMMAND ${FORMFLIGHT_XVFB_RUN} -a -s "-screen 0 1400x900x24" ${Python3_EXECUTABLE}
            ${CMAKE_CURRENT_SOURCE_DIR}/e2e/live_window.py --formflight $<TARGET_FILE:formflight>)
   set_tests_properties(window_live PROPERTIES LABELS window TIMEOUT 300)
+elseif(FORMFLIGHT_REQUIRE_E2E)
+  message(FATAL_ERROR "FORMFLIGHT_REQUIRE_E2E: xvfb-run, xdotool or python3 not found (tools/setup.sh --tests installs them)")
 endif()

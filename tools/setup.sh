@@ -2,6 +2,9 @@
 # Installs what formflight needs (Debian packages, by name, only those missing), then
 # configures and builds it in Release into ./build. Idempotent; quiet when all is present.
 # Usage: bash tools/setup.sh            (from the repository root, as root or with sudo)
+#        bash tools/setup.sh --tests    also what only the tests need: the live mode's end-to-end
+#                                       tests (Chromium, Xvfb) and the sanitizer/fuzz build (clang),
+#                                       and a configuration that requires the end-to-end tests
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -14,8 +17,16 @@ packages=(
   xplanet-images fonts-dejavu-core
   libplplot-dev plplot-driver-cairo
   libcpp-httplib-dev libturbojpeg0-dev libglfw3-dev
-  clang libclang-rt-14-dev
 )
+with_tests=0
+case "${1:-}" in
+  "") ;;
+  --tests) with_tests=1 ;;
+  *) echo "setup: unknown option '$1' (usage: bash tools/setup.sh [--tests])" >&2; exit 2 ;;
+esac
+if [ "$with_tests" = 1 ]; then
+  packages+=(python3 chromium chromium-driver xvfb xauth xdotool clang libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -33,6 +44,9 @@ jobs=$(nproc 2>/dev/null || echo 2)
 if [ ! -f build/CMakeCache.txt ]; then
   cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 fi
+# Configured again each time (a second or two): the end-to-end tests exist only when their
+# programs were found at configuration, so a build tree made before --tests must look again.
+cmake -S . -B build -DFORMFLIGHT_REQUIRE_E2E=$([ "$with_tests" = 1 ] && echo ON || echo OFF) >/dev/null
 if ! cmake --build build --parallel "$jobs" >build/build.log 2>&1; then
   cat build/build.log
   echo "setup: build failed (log: build/build.log)" >&2
