@@ -12,14 +12,24 @@ namespace ff::gravity_lanes {
 bool supports_avx2() { return __builtin_cpu_supports("avx2"); }
 }  // namespace ff::gravity_lanes
 
+// GCC takes the target from a pragma; clang (the sanitizer and fuzz build) from an attribute
+// applied to every function up to the matching pop.
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx2"))), apply_to = function)
+#else
 #pragma GCC push_options
 #pragma GCC target("avx2")
+#endif
 #define FF_LANES 4
 #define FF_LANES_FUNCTION evaluate_avx2
 #define FF_PAIR_FUNCTION evaluate_two_avx2
 #include "sim/spherical_harmonics_lanes_kernel.inc"
 #include "sim/spherical_harmonics_pair_kernel.inc"
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
 #pragma GCC pop_options
+#endif
 
 #else
 namespace ff::gravity_lanes {

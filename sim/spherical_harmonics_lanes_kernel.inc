@@ -1,5 +1,5 @@
 // The body of the satellite-lane kernels (spherical_harmonics_lanes.hpp), included by each
-// target-specific translation unit after its `#pragma GCC target`, with FF_LANES (the lane count)
+// target-specific translation unit after its target pragma (GCC) or attribute (clang), with FF_LANES (the lane count)
 // and FF_LANES_FUNCTION (the function name) defined. It includes nothing: every function it
 // defines is compiled for that target only, and lives in an anonymous namespace, so no inline
 // function built for AVX can be merged into code that runs on other processors.
