@@ -1,21 +1,28 @@
 // `formflight render SCENARIO.toml --out FILE.mp4|DIR`: the formation as an animation.
 // The simulation thread (SnapshotProducer) publishes snapshots on a fixed lattice of times;
 // RenderPipeline draws every frame-th one off screen on this thread and encodes on another.
+// `formflight render --resume DIR`: continues a render into a PNG folder that was interrupted
+// (SIGINT/SIGTERM: exit 130/143 after a checkpoint) or killed (app/render_checkpoint.hpp): it
+// renders again from frame 0, checks the frames on disk by their image hashes without writing
+// them, and writes the rest. MP4 output is not resumable (an MP4 cannot be appended to).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <tuple>
 
 #include "app/atomic_file.hpp"
+#include "app/checkpoint_file.hpp"
 #include "app/checkpoint_signals.hpp"
 #include "app/commands.hpp"
 #include "app/frame_output.hpp"
 #include "app/frame_size.hpp"
 #include "app/png_sequence_writer.hpp"
 #include "app/progress.hpp"
+#include "app/render_checkpoint.hpp"
 #include "app/render_pipeline.hpp"
 #include "app/run_statistics.hpp"
 #include "app/scenario.hpp"
@@ -39,7 +46,33 @@ struct RenderOptions {
   double duration_s = 10.0; // video length when --frames is not given
   double time_per_frame_tu = 0.0, speed = 0.0;  // 0: the scenario's duration spread over the frames
   bool quiet = false, force = false, stats = false, sequential = false, no_overlay = false;
+  std::string resume;             // --resume DIR
+  double checkpoint_every_s = 10; // wall seconds between checkpoints (PNG output); 0: every frame
 };
+
+// The options a checkpoint keeps, as resolved (frames and time per frame as numbers, so that a
+// resume computes the same frame times bit for bit).
+RenderCheckpointOptions checkpoint_options(const RenderOptions& o, long long frames, double time_per_frame_tu) {
+  return {o.scenario_path, o.size,   o.fps, frames,        time_per_frame_tu, o.layout,
+          o.hill_centre,   o.camera, o.gl,  o.no_overlay, o.frames_dir,      o.timeseries};
+}
+
+// A resume renders what the checkpoint describes: its options replace the command line's.
+void adopt_checkpoint_options(RenderOptions& o, const RenderCheckpointOptions& c) {
+  o.scenario_path = c.scenario_path;
+  o.size = c.size;
+  o.fps = static_cast<int>(c.fps);
+  o.frames = c.frames;
+  o.time_per_frame_tu = c.time_per_frame_tu;
+  o.speed = 0.0;
+  o.layout = c.layout;
+  o.hill_centre = c.hill_centre;
+  o.camera = c.camera;
+  o.gl = c.gl;
+  o.no_overlay = c.no_overlay;
+  o.frames_dir = c.frames_dir;
+  o.timeseries = c.timeseries;
+}
 
 render::RenderSettings settings_from(const RenderOptions& o) {
   render::RenderSettings s;
@@ -78,8 +111,32 @@ void check_render_limits(const RenderOptions& o, const render::RenderSettings& s
                                 " pixels per frame exceed H.264's largest frame (35651584 pixels, e.g. 8192x4352)");
 }
 
-int render_animation(const RenderOptions& o) {
+int render_animation(const RenderOptions& given) {
   ignore_file_size_signal();  // a file-size limit is reported like a full disk (docs/RELIABILITY.md)
+  RenderOptions o = given;
+  const bool resuming = !o.resume.empty();
+  RenderCheckpointState resumed;
+  std::uint64_t checkpoint_hash = 0;
+  try {
+    if (resuming) {
+      if (is_video_path(o.resume) || is_video_path(o.out))
+        throw std::invalid_argument("MP4 output is not resumable (an MP4 cannot be appended to); render it again");
+      if (!o.out.empty() && o.out != o.resume) throw std::invalid_argument("--out and --resume name different folders");
+      resumed = read_render_checkpoint(o.resume, checkpoint_hash);
+      if (!o.scenario_path.empty() && o.scenario_path != resumed.options.scenario_path)
+        throw std::invalid_argument("the checkpoint in " + o.resume + " is of " + resumed.options.scenario_path + ", not " +
+                                    o.scenario_path);
+      o.out = o.resume;
+      adopt_checkpoint_options(o, resumed.options);
+    } else {
+      if (o.scenario_path.empty()) throw std::invalid_argument("a scenario file is required (or --resume DIR)");
+      if (o.out.empty()) throw std::invalid_argument("--out FILE.mp4|DIR is required (or --resume DIR)");
+    }
+    if (!(o.checkpoint_every_s >= 0.0)) throw std::invalid_argument("--checkpoint-every must be >= 0 seconds");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "formflight render: %s\n", e.what());
+    return kExitBadInput;
+  }
   Scenario scenario;
   SimulationSetup setup;
   render::RenderSettings settings;
@@ -100,6 +157,9 @@ int render_animation(const RenderOptions& o) {
     if (!(static_cast<double>(frames) * time_per_frame <= kLongestRenderTu))
       throw std::invalid_argument("the frames span " + short_number(static_cast<double>(frames) * time_per_frame) +
                                   " tu of simulated time; at most 1e7 tu (the longest scenario duration)");
+    if (resuming)
+      require_same_inputs({"render", checkpoint_hash, o.scenario_path, ""}, render_input_hash(o.scenario_path, setup),
+                          frames_checkpoint_path(o.resume));
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
@@ -108,22 +168,44 @@ int render_animation(const RenderOptions& o) {
     return kExitBadInput;
   }
   const std::filesystem::path out(o.out);
-  if (!o.force && std::filesystem::exists(out) && (is_video_path(out) || !std::filesystem::is_empty(out))) {
+  // PNG output is checkpointed (every checkpoint_every_s of wall time and on SIGINT/SIGTERM).
+  const bool checkpointed = !is_video_path(out);
+  std::error_code ignored;
+  if (!o.force && !resuming && checkpointed && std::filesystem::exists(frames_checkpoint_path(out), ignored)) {
+    std::fprintf(stderr, "%s: holds an interrupted render (continue with: formflight render --resume %s, or start again with --force)\n",
+                 out.c_str(), out.c_str());
+    return kExitBadInput;
+  }
+  // A resume continues its own outputs (the frames on disk; --timeseries is written whole at the end).
+  if (!o.force && !resuming && std::filesystem::exists(out) && (is_video_path(out) || !std::filesystem::is_empty(out))) {
     std::fprintf(stderr, "%s: output exists (use --force to overwrite)\n", out.c_str());
     return kExitBadInput;
   }
   // The other outputs obey the same rule.
-  std::error_code ignored;
-  if (!o.force && !o.frames_dir.empty() && std::filesystem::exists(o.frames_dir) && !std::filesystem::is_empty(o.frames_dir, ignored)) {
+  if (!o.force && !resuming && !o.frames_dir.empty() && std::filesystem::exists(o.frames_dir) && !std::filesystem::is_empty(o.frames_dir, ignored)) {
     std::fprintf(stderr, "%s: output exists (use --force to overwrite)\n", o.frames_dir.c_str());
     return kExitBadInput;
   }
-  if (!o.force && !o.timeseries.empty() && std::filesystem::exists(o.timeseries)) {
+  if (!o.force && !resuming && !o.timeseries.empty() && std::filesystem::exists(o.timeseries)) {
     std::fprintf(stderr, "%s: output exists (use --force to overwrite)\n", o.timeseries.c_str());
     return kExitBadInput;
   }
 
+  std::optional<InterruptGuard> interrupts;
+  if (checkpointed) interrupts.emplace();
   try {
+    std::uint64_t input_hash = 0;
+    RenderCheckpointState state{checkpoint_options(o, frames, time_per_frame), {}};
+    if (checkpointed) {
+      input_hash = render_input_hash(o.scenario_path, setup);
+      // At once, so that `--resume DIR` works from the start (a render with no frame on disk yet
+      // just starts again) and a stale checkpoint of a --force render is replaced.
+      if (!resuming) {
+        std::filesystem::create_directories(out);
+        write_render_checkpoint(out, state, input_hash);
+      }
+    }
+    const long long resume_from = resumed.frames.frames_done;
     // Snapshots on a lattice fine enough for trails; every sub-th one is a frame.
     const long long sub = trail_snapshots_per_frame(setup.initial, time_per_frame);
     use_render_thread_defaults();
@@ -151,13 +233,23 @@ int render_animation(const RenderOptions& o) {
       sinks.push_back(std::move(writer));
     } else {
       std::filesystem::create_directories(out);
-      sinks.push_back(std::make_unique<PngSequenceWriter>(out, settings.width_px, settings.height_px));
+      sinks.push_back(
+          std::make_unique<PngSequenceWriter>(out, settings.width_px, settings.height_px, "frame_%06d.png", resume_from));
     }
     if (!o.frames_dir.empty()) {
       std::filesystem::create_directories(o.frames_dir);
-      sinks.push_back(std::make_unique<PngSequenceWriter>(o.frames_dir, settings.width_px, settings.height_px));
+      sinks.push_back(
+          std::make_unique<PngSequenceWriter>(o.frames_dir, settings.width_px, settings.height_px, "frame_%06d.png", resume_from));
     }
-    FrameSinks output(std::move(sinks));
+    // Checkpoints are taken on the frame-writing side, right after a frame is on disk.
+    FrameCheckpointer checkpointer(o.checkpoint_every_s, resume_from, [&](const FramesOnDisk& on_disk) {
+      state.frames = on_disk;
+      write_render_checkpoint(out, state, input_hash);
+    });
+    ResumingFrameSink output(std::make_unique<FrameSinks>(std::move(sinks)), resume_from, resumed.frames.image_hashes,
+                             [&](long long done, const std::vector<std::uint64_t>& hashes) {
+                               if (checkpointed) checkpointer.frame_written(done, hashes);
+                             });
     std::unique_ptr<AtomicFile> timeseries;
     std::string rows;
     if (!o.timeseries.empty()) {
@@ -190,6 +282,13 @@ int render_animation(const RenderOptions& o) {
       timeseries->write(rows);
       timeseries->commit();
     }
+    // Every output is complete: the checkpoint goes (a kill just before this resumes and rewrites
+    // only the time series).
+    if (checkpointed) {
+      std::error_code ec;
+      std::filesystem::remove(frames_checkpoint_path(out), ec);
+      if (ec) throw IoError("cannot remove " + frames_checkpoint_path(out).string() + ": " + ec.message());
+    }
     progress.finish(o.quiet ? "" : "wrote " + std::to_string(written) + " frames to " + out.string());
     if (o.stats) std::printf("%s\n", format_stats(pipeline.stats()).c_str());
     if (producer.status() != RunStatus::ok) {
@@ -198,8 +297,23 @@ int render_animation(const RenderOptions& o) {
       return kExitPhysicalEvent;
     }
     return kExitOk;
+  } catch (const FramesInterrupted& e) {
+    std::fprintf(stderr,
+                 "formflight render: interrupted after %lld frames; checkpoint written; continue with: formflight render "
+                 "--resume %s\n",
+                 e.frames_done, out.c_str());
+    return 128 + e.signal;
+  } catch (const FramesDiverged& e) {
+    std::fprintf(stderr, "formflight render: %s: render diverged (another build or machine?); start again with --force\n",
+                 e.what());
+    return kExitFailure;
   } catch (const IoError& e) {
-    std::fprintf(stderr, "formflight render: %s\n", e.what());
+    std::error_code ec;
+    if (checkpointed && std::filesystem::exists(frames_checkpoint_path(out), ec))
+      std::fprintf(stderr, "formflight render: %s (the last checkpoint is kept: formflight render --resume %s)\n", e.what(),
+                   out.c_str());
+    else
+      std::fprintf(stderr, "formflight render: %s\n", e.what());
     return kExitFailure;
   } catch (const std::invalid_argument& e) {
     // An option the GL context or the encoder refuses (size above the GL limit, crf, preset).
@@ -216,8 +330,12 @@ int render_animation(const RenderOptions& o) {
 void add_render_command(CLI::App& root, int& exit_code) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = root.add_subcommand("render", "draw a scenario off screen into an MP4 or a PNG sequence");
-  cmd->add_option("scenario", o->scenario_path, "scenario file (TOML)")->required();
-  cmd->add_option("--out", o->out, "FILE.mp4 (H.264) or a folder for PNG frames")->required();
+  cmd->add_option("scenario", o->scenario_path, "scenario file (TOML; with --resume: the checkpoint's)");
+  cmd->add_option("--out", o->out, "FILE.mp4 (H.264) or a folder for PNG frames");
+  cmd->add_option("--resume", o->resume, "continue the interrupted render into the PNG folder DIR (its checkpoint's options)");
+  cmd->add_option("--checkpoint-every", o->checkpoint_every_s,
+                  "PNG output: seconds of wall time between checkpoints (0: after every frame)")
+      ->capture_default_str();
   cmd->add_option("--frames-dir", o->frames_dir, "also write PNG frames into this folder");
   cmd->add_option("--timeseries", o->timeseries, "also write the diagnostics at the frame times (timeseries.csv format)");
   cmd->add_option("--size", o->size, "WIDTHxHEIGHT (even sides)")->capture_default_str();
