@@ -10,6 +10,24 @@ namespace ff {
 
 std::filesystem::path frames_checkpoint_path(const std::filesystem::path& out_dir) { return out_dir / "checkpoint.ffck"; }
 
+void remove_frames_checkpoint(const std::filesystem::path& out_dir) {
+  std::error_code ec;
+  std::filesystem::remove(frames_checkpoint_path(out_dir), ec);
+  if (ec) throw IoError("cannot remove " + frames_checkpoint_path(out_dir).string() + ": " + ec.message());
+}
+
+std::string interrupted_line(const std::string& command, const FramesInterrupted& e, const std::filesystem::path& out_dir) {
+  return "formflight " + command + ": interrupted after " + std::to_string(e.frames_done) +
+         " frames; checkpoint written; continue with: formflight " + command + " --resume " + out_dir.string();
+}
+
+std::string failure_line(const std::string& command, const std::string& what, const std::filesystem::path& out_dir) {
+  std::error_code ec;
+  const bool kept = !out_dir.empty() && std::filesystem::exists(frames_checkpoint_path(out_dir), ec);
+  return "formflight " + command + ": " + what +
+         (kept ? " (the last checkpoint is kept: formflight " + command + " --resume " + out_dir.string() + ")" : "");
+}
+
 void write_frames_on_disk(StateWriter& w, const FramesOnDisk& frames) {
   w.i64(frames.frames_done);
   w.u64(frames.image_hashes.size());

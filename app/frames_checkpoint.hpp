@@ -14,6 +14,7 @@
 #include <functional>
 #include <memory>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "app/frame_output.hpp"
@@ -23,6 +24,8 @@ namespace ff {
 
 // DIR/checkpoint.ffck.
 std::filesystem::path frames_checkpoint_path(const std::filesystem::path& out_dir);
+// Once every output is complete. Throws IoError when the checkpoint cannot be removed.
+void remove_frames_checkpoint(const std::filesystem::path& out_dir);
 
 struct FramesOnDisk {
   long long frames_done = 0;                // frames 0..frames_done - 1 are on disk
@@ -42,6 +45,13 @@ class FramesInterrupted : public std::runtime_error {
   int signal;
   long long frames_done;
 };
+
+// The lines a command prints (without the newline): "formflight COMMAND: interrupted after N
+// frames; checkpoint written; continue with: formflight COMMAND --resume DIR", and a failure
+// "formflight COMMAND: WHAT", ending in "(the last checkpoint is kept: formflight COMMAND --resume
+// DIR)" when out_dir holds a checkpoint.
+std::string interrupted_line(const std::string& command, const FramesInterrupted& e, const std::filesystem::path& out_dir);
+std::string failure_line(const std::string& command, const std::string& what, const std::filesystem::path& out_dir);
 
 // A resumed run drew another image than the one on disk: what() names the frame.
 class FramesDiverged : public std::runtime_error {

@@ -284,11 +284,7 @@ int render_animation(const RenderOptions& given) {
     }
     // Every output is complete: the checkpoint goes (a kill just before this resumes and rewrites
     // only the time series).
-    if (checkpointed) {
-      std::error_code ec;
-      std::filesystem::remove(frames_checkpoint_path(out), ec);
-      if (ec) throw IoError("cannot remove " + frames_checkpoint_path(out).string() + ": " + ec.message());
-    }
+    if (checkpointed) remove_frames_checkpoint(out);
     progress.finish(o.quiet ? "" : "wrote " + std::to_string(written) + " frames to " + out.string());
     if (o.stats) std::printf("%s\n", format_stats(pipeline.stats()).c_str());
     if (producer.status() != RunStatus::ok) {
@@ -298,22 +294,14 @@ int render_animation(const RenderOptions& given) {
     }
     return kExitOk;
   } catch (const FramesInterrupted& e) {
-    std::fprintf(stderr,
-                 "formflight render: interrupted after %lld frames; checkpoint written; continue with: formflight render "
-                 "--resume %s\n",
-                 e.frames_done, out.c_str());
+    std::fprintf(stderr, "%s\n", interrupted_line("render", e, out).c_str());
     return 128 + e.signal;
   } catch (const FramesDiverged& e) {
     std::fprintf(stderr, "formflight render: %s: render diverged (another build or machine?); start again with --force\n",
                  e.what());
     return kExitFailure;
   } catch (const IoError& e) {
-    std::error_code ec;
-    if (checkpointed && std::filesystem::exists(frames_checkpoint_path(out), ec))
-      std::fprintf(stderr, "formflight render: %s (the last checkpoint is kept: formflight render --resume %s)\n", e.what(),
-                   out.c_str());
-    else
-      std::fprintf(stderr, "formflight render: %s\n", e.what());
+    std::fprintf(stderr, "%s\n", failure_line("render", e.what(), checkpointed ? out : std::filesystem::path()).c_str());
     return kExitFailure;
   } catch (const std::invalid_argument& e) {
     // An option the GL context or the encoder refuses (size above the GL limit, crf, preset).

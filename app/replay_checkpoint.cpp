@@ -6,8 +6,6 @@
 
 namespace ff {
 
-std::filesystem::path replay_checkpoint_path(const std::filesystem::path& out_dir) { return out_dir / "checkpoint.ffck"; }
-
 std::uint64_t replay_input_hash(const ReplayTimeline& timeline) {
   std::vector<std::filesystem::path> files = {timeline.script.file, timeline.script.header.scenario};
   if (!timeline.setup.gravity.field_path.empty()) files.emplace_back(timeline.setup.gravity.field_path);
@@ -25,15 +23,13 @@ void write_replay_checkpoint(const std::filesystem::path& out_dir, const ReplayC
   w.text(o.frames_dir);
   w.text(o.record);
   w.text(o.gl);
-  w.i64(state.frames_done);
-  w.u64(state.image_hashes.size());
-  for (std::uint64_t h : state.image_hashes) w.u64(h);
+  write_frames_on_disk(w, state.frames);
   w.tag("end");
-  write_checkpoint(replay_checkpoint_path(out_dir), {"replay", input_hash, o.file, w.bytes()});
+  write_checkpoint(frames_checkpoint_path(out_dir), {"replay", input_hash, o.file, w.bytes()});
 }
 
 ReplayCheckpointState read_replay_checkpoint(const std::filesystem::path& out_dir, std::uint64_t& input_hash) {
-  const std::filesystem::path file = replay_checkpoint_path(out_dir);
+  const std::filesystem::path file = frames_checkpoint_path(out_dir);
   const Checkpoint c = read_checkpoint(file, "replay");
   input_hash = c.input_hash;
   ReplayCheckpointState state;
@@ -47,12 +43,7 @@ ReplayCheckpointState read_replay_checkpoint(const std::filesystem::path& out_di
     o.frames_dir = r.text();
     o.record = r.text();
     o.gl = r.text();
-    state.frames_done = r.i64();
-    const std::uint64_t n = r.u64();
-    if (n > r.remaining() / sizeof(std::uint64_t) || static_cast<long long>(n) != state.frames_done || state.frames_done < 0)
-      throw StateFormatError("checkpoint: inconsistent frame count");
-    state.image_hashes.resize(n);
-    for (std::uint64_t& h : state.image_hashes) h = r.u64();
+    state.frames = read_frames_on_disk(r);
     r.tag("end");
   } catch (const StateFormatError& e) {
     throw CheckpointError(file.string() + ": " + e.what());

@@ -13,10 +13,9 @@
 // saves is their PNG encoding and writing (docs/REPLAY.md gives the measured share).
 #include <cstdint>
 #include <filesystem>
-#include <stdexcept>
 #include <string>
-#include <vector>
 
+#include "app/frames_checkpoint.hpp"
 #include "app/replay_timeline.hpp"
 
 namespace ff {
@@ -30,26 +29,14 @@ struct ReplayCheckpointOptions {
 
 struct ReplayCheckpointState {
   ReplayCheckpointOptions options;
-  long long frames_done = 0;                // frames 0..frames_done - 1 are on disk
-  std::vector<std::uint64_t> image_hashes;  // one per frame on disk
+  FramesOnDisk frames;
 };
-
-// SIGINT or SIGTERM: a checkpoint of `frames_done` frames has been written.
-class ReplayInterrupted : public std::runtime_error {
- public:
-  ReplayInterrupted(int signal, long long frames_done)
-      : std::runtime_error("interrupted"), signal(signal), frames_done(frames_done) {}
-  int signal;
-  long long frames_done;
-};
-
-std::filesystem::path replay_checkpoint_path(const std::filesystem::path& out_dir);
 
 // FNV-1a 64 of the replay file, its scenario and the gravity field file it uses (if any).
 // Throws IoError when one cannot be read.
 std::uint64_t replay_input_hash(const ReplayTimeline& timeline);
 
-// Written atomically. Throws IoError.
+// Written atomically to frames_checkpoint_path(out_dir). Throws IoError.
 void write_replay_checkpoint(const std::filesystem::path& out_dir, const ReplayCheckpointState& state,
                              std::uint64_t input_hash);
 // Throws CheckpointError (missing, damaged, another command or version). The input hash is

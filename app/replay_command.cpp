@@ -2,7 +2,6 @@
 // (docs/REPLAY.md). Bad lines are reported before anything runs (exit 2, no output).
 // `formflight replay --resume DIR`: continues a replay into a PNG folder that was interrupted
 // (SIGINT/SIGTERM: exit 130/143 after a checkpoint) or killed (app/replay_checkpoint.hpp).
-#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -78,7 +77,7 @@ int replay(const ReplayCommandOptions& given) {
                               o.frames > 0 ? std::optional<long long>(o.frames) : std::nullopt);
     if (resuming)
       require_same_inputs({"replay", checkpoint_hash, o.file, ""}, replay_input_hash(timeline),
-                          replay_checkpoint_path(o.resume));
+                          frames_checkpoint_path(o.resume));
     else
       check_replay_outputs(timeline, run);
   } catch (const SourceError& e) {
@@ -97,27 +96,17 @@ int replay(const ReplayCommandOptions& given) {
   std::optional<InterruptGuard> interrupts;
   std::uint64_t input_hash = 0;
   ReplayCheckpointState state;
-  auto last_checkpoint = std::chrono::steady_clock::now();
+  FrameCheckpointer checkpointer(o.checkpoint_every_s, resumed.frames.frames_done, [&](const FramesOnDisk& on_disk) {
+    state.frames = on_disk;
+    write_replay_checkpoint(o.out, state, input_hash);
+  });
   if (checkpointed) {
     interrupts.emplace();
     state.options = {o.file, o.size, o.frames, o.frames_dir, o.record, o.run.gl};
-    run.resume_from = resumed.frames_done;
-    run.resume_image_hashes = resumed.image_hashes;
+    run.resume_from = resumed.frames.frames_done;
+    run.resume_image_hashes = resumed.frames.image_hashes;
     run.frame_written = [&](long long frames, const std::vector<std::uint64_t>& hashes) {
-      const int signal = InterruptGuard::interrupt_signal();
-      // While a resume only checks the frames on disk, the checkpoint on disk already covers them.
-      if (frames <= run.resume_from) {
-        if (signal != 0) throw ReplayInterrupted(signal, run.resume_from);
-        return;
-      }
-      const auto now = std::chrono::steady_clock::now();
-      if (signal == 0 && std::chrono::duration<double>(now - last_checkpoint).count() < o.checkpoint_every_s) return;
-      if (input_hash == 0) input_hash = replay_input_hash(timeline);
-      state.frames_done = frames;
-      state.image_hashes.assign(hashes.begin(), hashes.begin() + frames);
-      write_replay_checkpoint(o.out, state, input_hash);
-      last_checkpoint = now;
-      if (signal != 0) throw ReplayInterrupted(signal, frames);
+      checkpointer.frame_written(frames, hashes);
     };
   }
   try {
@@ -130,11 +119,7 @@ int replay(const ReplayCommandOptions& given) {
     }
     const ReplayResult result = run_replay(timeline, run);
     // Every frame is on disk: the checkpoint goes (a kill just before this resumes and rewrites nothing).
-    if (checkpointed) {
-      std::error_code ec;
-      std::filesystem::remove(replay_checkpoint_path(o.out), ec);
-      if (ec) throw IoError("cannot remove " + replay_checkpoint_path(o.out).string() + ": " + ec.message());
-    }
+    if (checkpointed) remove_frames_checkpoint(o.out);
     for (const auto& w : result.warnings) std::fprintf(stderr, "formflight replay: %s\n", w.c_str());
     if (o.hash) std::fputs(hash_lines(result).c_str(), stdout);
     if (result.status != RunStatus::ok) {
@@ -143,22 +128,14 @@ int replay(const ReplayCommandOptions& given) {
       return kExitPhysicalEvent;
     }
     return kExitOk;
-  } catch (const ReplayInterrupted& e) {
-    std::fprintf(stderr,
-                 "formflight replay: interrupted after %lld frames; checkpoint written; continue with: formflight replay "
-                 "--resume %s\n",
-                 e.frames_done, o.out.c_str());
+  } catch (const FramesInterrupted& e) {
+    std::fprintf(stderr, "%s\n", interrupted_line("replay", e, o.out).c_str());
     return 128 + e.signal;
   } catch (const ReplayError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {
-    std::error_code ec;
-    if (checkpointed && std::filesystem::exists(replay_checkpoint_path(o.out), ec))
-      std::fprintf(stderr, "formflight replay: %s (the last checkpoint is kept: formflight replay --resume %s)\n", e.what(),
-                   o.out.c_str());
-    else
-      std::fprintf(stderr, "formflight replay: %s\n", e.what());
+    std::fprintf(stderr, "%s\n", failure_line("replay", e.what(), checkpointed ? o.out : std::string()).c_str());
     return kExitFailure;
   }
 }
