@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "app/checkpoint_file.hpp"
 #include "app/checkpoint_signals.hpp"
 #include "app/state_hash.hpp"
 
@@ -28,20 +29,39 @@ std::string failure_line(const std::string& command, const std::string& what, co
          (kept ? " (the last checkpoint is kept: formflight " + command + " --resume " + out_dir.string() + ")" : "");
 }
 
-void write_frames_on_disk(StateWriter& w, const FramesOnDisk& frames) {
+void write_frames_checkpoint(const std::filesystem::path& out_dir, const std::string& command, std::uint64_t input_hash,
+                             const std::string& input_path, const FramesOnDisk& frames,
+                             const std::function<void(StateWriter&)>& write_options) {
+  StateWriter w;
+  w.tag(command);
+  write_options(w);
   w.i64(frames.frames_done);
   w.u64(frames.image_hashes.size());
   for (std::uint64_t h : frames.image_hashes) w.u64(h);
+  w.tag("end");
+  write_checkpoint(frames_checkpoint_path(out_dir), {command, input_hash, input_path, w.bytes()});
 }
 
-FramesOnDisk read_frames_on_disk(StateReader& r) {
+FramesOnDisk read_frames_checkpoint(const std::filesystem::path& out_dir, const std::string& command,
+                                    std::uint64_t& input_hash, const std::function<void(StateReader&)>& read_options) {
+  const std::filesystem::path file = frames_checkpoint_path(out_dir);
+  const Checkpoint c = read_checkpoint(file, command);
+  input_hash = c.input_hash;
   FramesOnDisk frames;
-  frames.frames_done = r.i64();
-  const std::uint64_t n = r.u64();
-  if (n > r.remaining() / sizeof(std::uint64_t) || static_cast<long long>(n) != frames.frames_done || frames.frames_done < 0)
-    throw StateFormatError("checkpoint: inconsistent frame count");
-  frames.image_hashes.resize(n);
-  for (std::uint64_t& h : frames.image_hashes) h = r.u64();
+  try {
+    StateReader r(c.payload);
+    r.tag(command);
+    read_options(r);
+    frames.frames_done = r.i64();
+    const std::uint64_t n = r.u64();
+    if (n > r.remaining() / sizeof(std::uint64_t) || static_cast<long long>(n) != frames.frames_done || frames.frames_done < 0)
+      throw StateFormatError("checkpoint: inconsistent frame count");
+    frames.image_hashes.resize(n);
+    for (std::uint64_t& h : frames.image_hashes) h = r.u64();
+    r.tag("end");
+  } catch (const StateFormatError& e) {
+    throw CheckpointError(file.string() + ": " + e.what());
+  }
   return frames;
 }
 

@@ -32,10 +32,17 @@ struct FramesOnDisk {
   std::vector<std::uint64_t> image_hashes;  // one per frame on disk (app/state_hash.hpp, image_hash)
 };
 
-// Appends / reads back the frames on disk. read_frames_on_disk throws StateFormatError when the
-// count and the hashes do not agree.
-void write_frames_on_disk(StateWriter& w, const FramesOnDisk& frames);
-FramesOnDisk read_frames_on_disk(StateReader& r);
+// A frames checkpoint of `command` (checkpoint_file.hpp) whose payload is the command's name, its
+// options (what write_options appends), the frames on disk and an end tag. Written atomically to
+// frames_checkpoint_path(out_dir). Throws IoError.
+void write_frames_checkpoint(const std::filesystem::path& out_dir, const std::string& command, std::uint64_t input_hash,
+                             const std::string& input_path, const FramesOnDisk& frames,
+                             const std::function<void(StateWriter&)>& write_options);
+// Reads one back: read_options reads what write_options appended. The input hash is returned for
+// require_same_inputs once the inputs are known. Throws CheckpointError (missing, damaged, of
+// another command or version, or inconsistent).
+FramesOnDisk read_frames_checkpoint(const std::filesystem::path& out_dir, const std::string& command,
+                                    std::uint64_t& input_hash, const std::function<void(StateReader&)>& read_options);
 
 // SIGINT or SIGTERM: a checkpoint of `frames_done` frames is on disk.
 class FramesInterrupted : public std::runtime_error {

@@ -15,35 +15,27 @@ std::uint64_t render_input_hash(const std::filesystem::path& scenario_path, cons
 
 void write_render_checkpoint(const std::filesystem::path& out_dir, const RenderCheckpointState& state,
                              std::uint64_t input_hash) {
-  StateWriter w;
-  w.tag("render");
   const RenderCheckpointOptions& o = state.options;
-  w.text(o.scenario_path);
-  w.text(o.size);
-  w.i64(o.fps);
-  w.i64(o.frames);
-  w.f64(o.time_per_frame_tu);
-  w.text(o.layout);
-  w.text(o.hill_centre);
-  w.text(o.camera);
-  w.text(o.gl);
-  w.flag(o.no_overlay);
-  w.text(o.frames_dir);
-  w.text(o.timeseries);
-  write_frames_on_disk(w, state.frames);
-  w.tag("end");
-  write_checkpoint(frames_checkpoint_path(out_dir), {"render", input_hash, o.scenario_path, w.bytes()});
+  write_frames_checkpoint(out_dir, "render", input_hash, o.scenario_path, state.frames, [&](StateWriter& w) {
+    w.text(o.scenario_path);
+    w.text(o.size);
+    w.i64(o.fps);
+    w.i64(o.frames);
+    w.f64(o.time_per_frame_tu);
+    w.text(o.layout);
+    w.text(o.hill_centre);
+    w.text(o.camera);
+    w.text(o.gl);
+    w.flag(o.no_overlay);
+    w.text(o.frames_dir);
+    w.text(o.timeseries);
+  });
 }
 
 RenderCheckpointState read_render_checkpoint(const std::filesystem::path& out_dir, std::uint64_t& input_hash) {
-  const std::filesystem::path file = frames_checkpoint_path(out_dir);
-  const Checkpoint c = read_checkpoint(file, "render");
-  input_hash = c.input_hash;
   RenderCheckpointState state;
-  try {
-    StateReader r(c.payload);
-    r.tag("render");
-    RenderCheckpointOptions& o = state.options;
+  RenderCheckpointOptions& o = state.options;
+  state.frames = read_frames_checkpoint(out_dir, "render", input_hash, [&](StateReader& r) {
     o.scenario_path = r.text();
     o.size = r.text();
     o.fps = r.i64();
@@ -56,11 +48,7 @@ RenderCheckpointState read_render_checkpoint(const std::filesystem::path& out_di
     o.no_overlay = r.flag();
     o.frames_dir = r.text();
     o.timeseries = r.text();
-    state.frames = read_frames_on_disk(r);
-    r.tag("end");
-  } catch (const StateFormatError& e) {
-    throw CheckpointError(file.string() + ": " + e.what());
-  }
+  });
   return state;
 }
 

@@ -14,40 +14,28 @@ std::uint64_t replay_input_hash(const ReplayTimeline& timeline) {
 
 void write_replay_checkpoint(const std::filesystem::path& out_dir, const ReplayCheckpointState& state,
                              std::uint64_t input_hash) {
-  StateWriter w;
-  w.tag("replay");
   const ReplayCheckpointOptions& o = state.options;
-  w.text(o.file);
-  w.text(o.size);
-  w.i64(o.frames);
-  w.text(o.frames_dir);
-  w.text(o.record);
-  w.text(o.gl);
-  write_frames_on_disk(w, state.frames);
-  w.tag("end");
-  write_checkpoint(frames_checkpoint_path(out_dir), {"replay", input_hash, o.file, w.bytes()});
+  write_frames_checkpoint(out_dir, "replay", input_hash, o.file, state.frames, [&](StateWriter& w) {
+    w.text(o.file);
+    w.text(o.size);
+    w.i64(o.frames);
+    w.text(o.frames_dir);
+    w.text(o.record);
+    w.text(o.gl);
+  });
 }
 
 ReplayCheckpointState read_replay_checkpoint(const std::filesystem::path& out_dir, std::uint64_t& input_hash) {
-  const std::filesystem::path file = frames_checkpoint_path(out_dir);
-  const Checkpoint c = read_checkpoint(file, "replay");
-  input_hash = c.input_hash;
   ReplayCheckpointState state;
-  try {
-    StateReader r(c.payload);
-    r.tag("replay");
-    ReplayCheckpointOptions& o = state.options;
+  ReplayCheckpointOptions& o = state.options;
+  state.frames = read_frames_checkpoint(out_dir, "replay", input_hash, [&](StateReader& r) {
     o.file = r.text();
     o.size = r.text();
     o.frames = r.i64();
     o.frames_dir = r.text();
     o.record = r.text();
     o.gl = r.text();
-    state.frames = read_frames_on_disk(r);
-    r.tag("end");
-  } catch (const StateFormatError& e) {
-    throw CheckpointError(file.string() + ": " + e.what());
-  }
+  });
   return state;
 }
 

@@ -11,12 +11,11 @@
 #include <signal.h>
 
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
-#include <set>
 #include <string>
 #include <vector>
 
+#include "test_frames_resume_support.hpp"
 #include "test_reliability_support.hpp"
 #include "test_replay_support.hpp"
 
@@ -24,39 +23,13 @@ namespace ff {
 namespace {
 
 namespace fs = std::filesystem;
+using test::frame_file;
+using test::same_folder;
 using namespace std::chrono_literals;
 
 constexpr const char* kScenario =
     "title = \"render resume\"\n[model]\ngravity = \"j2\"\n[thrust]\nepsilon = 1e-6\nthrusters = \"all\"\n"
     "[formation]\nsatellites = 2\na_km = 7000.0\ne = 0.01\ni_deg = 30.0\n[run]\nduration_tu = 300.0\nsample_tu = 0.5\n";
-
-fs::path frame_file(const fs::path& dir, long long q) {
-  char name[32];
-  std::snprintf(name, sizeof name, "frame_%06lld.png", q);
-  return dir / name;
-}
-
-// The final files of a folder: all but the temporary files of killed writes.
-std::set<std::string> final_names(const fs::path& dir) {
-  std::set<std::string> names;
-  for (const std::string& name : test::file_names(dir))
-    if (name.find(".tmp-") == std::string::npos) names.insert(name);
-  return names;
-}
-
-// The folders hold the same final file names and the same bytes; `why` names the first difference.
-bool same_folder(const fs::path& a, const fs::path& b, std::string& why) {
-  if (final_names(a) != final_names(b)) {
-    why = "different file names";
-    return false;
-  }
-  for (const std::string& name : final_names(a))
-    if (test::read_text(a / name) != test::read_text(b / name)) {
-      why = name + " differs";
-      return false;
-    }
-  return true;
-}
 
 std::vector<std::string> render_args(const fs::path& scenario, const fs::path& out) {
   return {"render", scenario.string(), "--out", out.string(), "--size", "320x180", "--frames", "160",
@@ -67,7 +40,7 @@ std::vector<std::string> resume_args(const fs::path& out) {
   return {"render", "--resume", out.string(), "--checkpoint-every", "0", "--quiet"};
 }
 
-class RenderResume : public ::testing::Test {
+class RenderResume : public test::ResumeSuite {
  protected:
   static void SetUpTestSuite() {
     dir_ = new test::TempDir;
@@ -77,16 +50,7 @@ class RenderResume : public ::testing::Test {
         "render " + test::quoted(path("s.toml")) + " --out " + test::quoted(ref) + " --size 320x180 --frames 160 --timeseries " +
         test::quoted(ref / "timeseries.csv") + " --quiet"));
   }
-  static void TearDownTestSuite() {
-    delete reference_;
-    delete dir_;
-  }
-  static fs::path path(const std::string& name) { return dir_->path() / name; }
-  static test::TempDir* dir_;
-  static test::ProcessResult* reference_;
 };
-test::TempDir* RenderResume::dir_ = nullptr;
-test::ProcessResult* RenderResume::reference_ = nullptr;
 
 TEST_F(RenderResume, KilledAndResumedRenderWritesTheSameFrames) {
   ASSERT_EQ(reference_->exit_code, 0) << reference_->err;
@@ -104,18 +68,7 @@ TEST_F(RenderResume, KilledAndResumedRenderWritesTheSameFrames) {
   const fs::file_time_type frame0_time = fs::last_write_time(frame_file(out, 0));
 
   // A copy with its checkpoint damaged by one bit: refused, nothing written.
-  {
-    const fs::path damaged = path("damaged");
-    fs::copy(out, damaged);
-    std::string bytes = test::read_text(damaged / "checkpoint.ffck");
-    bytes[bytes.size() / 2] ^= 0x04;
-    test::write_text(damaged / "checkpoint.ffck", bytes);
-    const auto before = test::file_names(damaged);
-    const test::ProcessResult r = test::run_formflight("render --quiet --resume " + test::quoted(damaged));
-    EXPECT_EQ(r.exit_code, 2) << r.err;
-    EXPECT_NE(r.err.find("checkpoint.ffck"), std::string::npos) << r.err;
-    EXPECT_EQ(test::file_names(damaged), before);
-  }
+  test::expect_damaged_checkpoint_refused("render", out, path("damaged"));
 
   // A fresh render into the folder is refused and points at --resume.
   {
@@ -148,7 +101,7 @@ TEST_F(RenderResume, KilledAndResumedRenderWritesTheSameFrames) {
   EXPECT_FALSE(fs::exists(out / "checkpoint.ffck"));
   std::string why;
   EXPECT_TRUE(same_folder(out, path("ref"), why)) << why;
-  EXPECT_EQ(final_names(out).size(), 161u);  // 160 frames and timeseries.csv
+  EXPECT_EQ(test::final_names(out).size(), 161u);  // 160 frames and timeseries.csv
   EXPECT_EQ(fs::last_write_time(frame_file(out, 0)), frame0_time) << "a resume wrote frame 0 again";
 }
 
@@ -184,14 +137,8 @@ TEST_F(RenderResume, Mp4OutputIsNotResumable) {
 // Designed to fail: the folder comparison notices one changed byte in one frame.
 TEST_F(RenderResume, ComparisonRejectsAChangedFrame) {
   ASSERT_EQ(reference_->exit_code, 0) << reference_->err;
-  const fs::path copy = path("copy");
-  fs::copy(path("ref"), copy);
   std::string why;
-  ASSERT_TRUE(same_folder(copy, path("ref"), why)) << why;
-  std::string bytes = test::read_text(frame_file(copy, 100));
-  bytes[bytes.size() / 2] ^= 0x01;
-  test::write_text(frame_file(copy, 100), bytes);
-  EXPECT_FALSE(same_folder(copy, path("ref"), why));
+  EXPECT_FALSE(test::same_folder_accepts_a_changed_frame(path("ref"), path("copy"), 100, why)) << why;
 }
 
 }  // namespace

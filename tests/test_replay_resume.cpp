@@ -2,7 +2,8 @@
 // thruster sets and a snapshot, checkpointed after every frame, is killed with SIGKILL once frame
 // 40 is on disk, resumed and killed again once frame 110 is, resumed and stopped with SIGTERM once
 // frame 170 is (exit 143, the resume hint), then resumed to the end with --hash. Every frame PNG
-// and the snapshot are byte-identical to an uninterrupted run's, no other file is left, and the
+// and the snapshot are byte-identical to an uninterrupted run's, no other file is left (but the
+// `*.tmp-PID` of a write a SIGKILL interrupted, which may be deleted), and the
 // --hash output (simulation and image hash of every frame) is identical. A damaged checkpoint and
 // a changed replay file are refused (exit 2). An MP4 replay killed with SIGKILL leaves no file
 // under its name (MP4 output is not resumable). About 10 s.
@@ -15,6 +16,7 @@
 #include <filesystem>
 #include <string>
 
+#include "test_frames_resume_support.hpp"
 #include "test_reliability_support.hpp"
 #include "test_replay_support.hpp"
 
@@ -22,6 +24,8 @@ namespace ff {
 namespace {
 
 namespace fs = std::filesystem;
+using test::frame_file;
+using test::same_folder;
 using namespace std::chrono_literals;
 
 // 240 frames of 10 tu at 480x270: a drag of the Epsilon slider over frames 8..28, satellite 1's
@@ -35,27 +39,7 @@ std::string replay_text() {
          "@frame 30\nset thruster.1 on\n@frame 40\nclick \"Thrusters/Satellite 2\"\n";
 }
 
-fs::path frame_file(const fs::path& dir, long long q) {
-  char name[32];
-  std::snprintf(name, sizeof name, "frame_%06lld.png", q);
-  return dir / name;
-}
-
-// The folders hold the same file names and the same bytes; `why` names the first difference.
-bool same_folder(const fs::path& a, const fs::path& b, std::string& why) {
-  if (test::file_names(a) != test::file_names(b)) {
-    why = "different file names";
-    return false;
-  }
-  for (const std::string& name : test::file_names(a))
-    if (test::read_text(a / name) != test::read_text(b / name)) {
-      why = name + " differs";
-      return false;
-    }
-  return true;
-}
-
-class ReplayResume : public ::testing::Test {
+class ReplayResume : public test::ResumeSuite {
  protected:
   static void SetUpTestSuite() {
     dir_ = new test::TempDir;
@@ -63,16 +47,7 @@ class ReplayResume : public ::testing::Test {
     reference_ = new test::ProcessResult(test::run_formflight(
         "replay " + test::quoted(dir_->path() / "t.replay") + " --quiet --hash --out " + test::quoted(dir_->path() / "ref")));
   }
-  static void TearDownTestSuite() {
-    delete reference_;
-    delete dir_;
-  }
-  static fs::path path(const std::string& name) { return dir_->path() / name; }
-  static test::TempDir* dir_;
-  static test::ProcessResult* reference_;
 };
-test::TempDir* ReplayResume::dir_ = nullptr;
-test::ProcessResult* ReplayResume::reference_ = nullptr;
 
 TEST_F(ReplayResume, KilledAndResumedReplayWritesTheSameFramesAndHashes) {
   ASSERT_EQ(reference_->exit_code, 0) << reference_->err;
@@ -87,18 +62,7 @@ TEST_F(ReplayResume, KilledAndResumedReplayWritesTheSameFramesAndHashes) {
   ASSERT_TRUE(fs::exists(out / "checkpoint.ffck"));
 
   // A copy with its checkpoint damaged by one bit: refused, nothing written.
-  {
-    const fs::path damaged = path("damaged");
-    fs::copy(out, damaged);
-    std::string bytes = test::read_text(damaged / "checkpoint.ffck");
-    bytes[bytes.size() / 2] ^= 0x04;
-    test::write_text(damaged / "checkpoint.ffck", bytes);
-    const auto before = test::file_names(damaged);
-    const test::ProcessResult r = test::run_formflight("replay --quiet --resume " + test::quoted(damaged));
-    EXPECT_EQ(r.exit_code, 2) << r.err;
-    EXPECT_NE(r.err.find("checkpoint.ffck"), std::string::npos) << r.err;
-    EXPECT_EQ(test::file_names(damaged), before);
-  }
+  test::expect_damaged_checkpoint_refused("replay", out, path("damaged"));
 
   // A fresh start into the folder is refused and points at --resume.
   {
@@ -167,14 +131,8 @@ TEST_F(ReplayResume, KilledMp4ReplayLeavesNoFileUnderItsName) {
 // Designed to fail: the folder comparison notices one changed byte in one frame.
 TEST_F(ReplayResume, ComparisonRejectsAChangedFrame) {
   ASSERT_EQ(reference_->exit_code, 0) << reference_->err;
-  const fs::path copy = path("copy");
-  fs::copy(path("ref"), copy);
   std::string why;
-  ASSERT_TRUE(same_folder(copy, path("ref"), why)) << why;
-  std::string bytes = test::read_text(frame_file(copy, 100));
-  bytes[bytes.size() / 2] ^= 0x01;
-  test::write_text(frame_file(copy, 100), bytes);
-  EXPECT_FALSE(same_folder(copy, path("ref"), why));
+  EXPECT_FALSE(test::same_folder_accepts_a_changed_frame(path("ref"), path("copy"), 100, why)) << why;
 }
 
 }  // namespace
