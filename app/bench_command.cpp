@@ -159,12 +159,13 @@ int bench_render(const BenchOptions& o) {
     const SimulationSetup setup = simulation_setup(scenario);
     use_render_thread_defaults();
     const char* lp_threads = std::getenv("LP_NUM_THREADS");
-    std::printf("bench render: tandem J2, %lld frames, %.2f tu per frame, x264 veryfast crf %d, %d encoder thread(s), "
-                "LP_NUM_THREADS=%s, %s\n",
-                o.frames, kBenchTimePerFrameTu, kBenchCrf, o.encoder_threads, lp_threads ? lp_threads : "(unset)",
-                o.sequential ? "sequential" : "pipeline");
-    const std::filesystem::path peer_script =
-        std::filesystem::path(FORMFLIGHT_DEFAULT_ASSET_DIR).parent_path() / "bench" / "peers" / "matplotlib_animation.py";
+    std::printf(
+        "bench render: tandem J2, %lld frames, %.2f tu per frame, x264 veryfast crf %d, %d encoder thread(s), "
+        "LP_NUM_THREADS=%s, %s\n",
+        o.frames, kBenchTimePerFrameTu, kBenchCrf, o.encoder_threads, lp_threads ? lp_threads : "(unset)",
+        o.sequential ? "sequential" : "pipeline");
+    const std::filesystem::path peer_script = std::filesystem::path(FORMFLIGHT_DEFAULT_ASSET_DIR).parent_path() /
+                                              "bench" / "peers" / "matplotlib_animation.py";
     std::string python;
     if (o.peer) {
       python = std::filesystem::exists(peer_script) ? python_with_matplotlib() : "";
@@ -184,8 +185,8 @@ int bench_render(const BenchOptions& o) {
         const auto peer_fps =
             run_peer(python, peer_script, width, height, o.frames, o.encoder_threads, folder.path() / "peer.mp4");
         if (peer_fps && *peer_fps > 0) {
-          std::printf("%dx%d peer (matplotlib + ffmpeg): %.2f fps; formflight / peer = %.2f\n", width, height, *peer_fps,
-                      fps / *peer_fps);
+          std::printf("%dx%d peer (matplotlib + ffmpeg): %.2f fps; formflight / peer = %.2f\n", width, height,
+                      *peer_fps, fps / *peer_fps);
         } else {
           std::printf("%dx%d peer (matplotlib + ffmpeg) failed\n", width, height);
         }
@@ -208,11 +209,14 @@ void add_bench_command(CLI::App& root, int& exit_code) {
   CLI::App* bench = root.add_subcommand("bench", "measure formflight on this machine");
   bench->require_subcommand(1);
   auto o = std::make_shared<BenchOptions>();
-  CLI::App* render = bench->add_subcommand("render", "frames per second of `formflight render` (tandem, J2, H.264 veryfast)");
+  CLI::App* render =
+      bench->add_subcommand("render", "frames per second of `formflight render` (tandem, J2, H.264 veryfast)");
   render->add_option("--size", o->size, "WIDTHxHEIGHT (default: 1280x720 and 1920x1080)");
   render->add_option("--frames", o->frames, "frames per size")->capture_default_str()->check(CLI::Range(1LL, 100000LL));
   render->add_option("--encoder-threads", o->encoder_threads, "x264 frame threads")->capture_default_str();
-  render->add_option("--gl", o->gl, "osmesa | egl | automatic")->capture_default_str()->check(CLI::IsMember({"osmesa", "egl", "automatic"}));
+  render->add_option("--gl", o->gl, "osmesa | egl | automatic")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"osmesa", "egl", "automatic"}));
   render->add_flag("--sequential", o->sequential, "the reference loop: draw and encode on one thread");
   render->add_flag("--no-overlay", o->no_overlay, "measure without the ImGui overlay");
   render->add_flag("--peer", o->peer, "also time the matplotlib + ffmpeg peer (bench/peers/matplotlib_animation.py)");

@@ -5,9 +5,9 @@
 
 namespace ff {
 
-void add_bench_propagate_command(CLI::App& bench, int& exit_code);  // app/bench_propagate.cpp
-void add_bench_scaling_command(CLI::App& bench, int& exit_code);    // app/bench_scaling.cpp
-void add_bench_resources_commands(CLI::App& bench, int& exit_code); // app/bench_resources.cpp: memory, startup
+void add_bench_propagate_command(CLI::App& bench, int& exit_code);   // app/bench_propagate.cpp
+void add_bench_scaling_command(CLI::App& bench, int& exit_code);     // app/bench_scaling.cpp
+void add_bench_resources_commands(CLI::App& bench, int& exit_code);  // app/bench_resources.cpp: memory, startup
 
 // The paper's full model (assets/scenarios/tandem_full_i30.toml: EGM96 36x36 rotating, Sun, Moon,
 // constant repulsive thrusters of 1e-6 g) for `satellites` satellites over `duration_tu`, inlined so

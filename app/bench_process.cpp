@@ -49,7 +49,8 @@ ChildRun run_child(const std::vector<std::string>& argv) {
   close(pipe_fd[1]);
   char buffer[4096];
   ssize_t got;
-  while ((got = read(pipe_fd[0], buffer, sizeof buffer)) > 0) run.stdout_text.append(buffer, static_cast<std::size_t>(got));
+  while ((got = read(pipe_fd[0], buffer, sizeof buffer)) > 0)
+    run.stdout_text.append(buffer, static_cast<std::size_t>(got));
   close(pipe_fd[0]);
   int status = 0;
   rusage usage{};

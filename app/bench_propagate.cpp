@@ -47,7 +47,8 @@ struct PropagateOptions {
   double sample_tu = 1.0;
   double reference_tolerance = 1e-15;
   std::vector<std::string> ours = {"gauss_jackson8:1e-12", "gauss_jackson8:1e-13", "dop853:1e-12", "dop853:1e-13"};
-  std::vector<std::string> peers = {"bs:1e-10", "bs:1e-11", "bs:1e-12", "bs:1e-13", "rkf78:1e-11", "rkf78:1e-12", "rkf78:1e-13"};
+  std::vector<std::string> peers = {"bs:1e-10",    "bs:1e-11",    "bs:1e-12",   "bs:1e-13",
+                                    "rkf78:1e-11", "rkf78:1e-12", "rkf78:1e-13"};
   bool peer = false;
   std::string peer_binary;
 };
@@ -120,10 +121,10 @@ std::vector<double> peer_thetas(const SimulationSetup& setup, const std::string&
     std::snprintf(number, sizeof number, "%.17g", x);
     return std::string(number);
   };
-  const ChildRun run = run_child({o.peer_binary, "--gfc", setup.gravity.field_path, "--state", state_path.string(),
-                                  "--span-s", text(o.span_tu * units::time_unit_s), "--sample-s",
-                                  text(o.sample_tu * units::time_unit_s), "--method", method, "--tolerance",
-                                  text(tolerance), "--out", out_path.string()});
+  const ChildRun run =
+      run_child({o.peer_binary, "--gfc", setup.gravity.field_path, "--state", state_path.string(), "--span-s",
+                 text(o.span_tu * units::time_unit_s), "--sample-s", text(o.sample_tu * units::time_unit_s), "--method",
+                 method, "--tolerance", text(tolerance), "--out", out_path.string()});
   std::vector<double> thetas;
   long long evaluations = 0;
   double peer_cpu = 0.0, peer_wall = 0.0;
@@ -164,12 +165,15 @@ void print_row(const Measured& m) {
 int bench_propagate(const PropagateOptions& o) {
   try {
     if (!(o.span_tu > 0) || !(o.sample_tu > 0)) throw std::invalid_argument("--span and --sample must be positive");
-    const Scenario scenario = parse_scenario(full_model_scenario(2, o.span_tu), "bench scenario", ".", asset_directory());
+    const Scenario scenario =
+        parse_scenario(full_model_scenario(2, o.span_tu), "bench scenario", ".", asset_directory());
     const SimulationSetup setup = simulation_setup(scenario);
-    std::printf("bench propagate: two satellites, EGM96 36x36 rotating + Sun + Moon + thrust 1e-6, span %.6g tu "
-                "(%.1f days), theta sampled every %g tu; reference dop853 at tolerance %g\n",
-                o.span_tu, o.span_tu / units::day_tu, o.sample_tu, o.reference_tolerance);
-    std::printf("| run | max abs(theta - theta_ref) (rad) | evaluations/orbit | CPU s | wall s |\n|---|---|---|---|---|\n");
+    std::printf(
+        "bench propagate: two satellites, EGM96 36x36 rotating + Sun + Moon + thrust 1e-6, span %.6g tu "
+        "(%.1f days), theta sampled every %g tu; reference dop853 at tolerance %g\n",
+        o.span_tu, o.span_tu / units::day_tu, o.sample_tu, o.reference_tolerance);
+    std::printf(
+        "| run | max abs(theta - theta_ref) (rad) | evaluations/orbit | CPU s | wall s |\n|---|---|---|---|---|\n");
     char label[64];
     std::snprintf(label, sizeof label, "reference dop853:%g", o.reference_tolerance);
     Measured reference{label};
@@ -191,8 +195,8 @@ int bench_propagate(const PropagateOptions& o) {
       if (!std::filesystem::exists(o.peer_binary)) {
         std::printf("peer skipped: no %s (build the odeint_peer target)\n", o.peer_binary.c_str());
       } else {
-        const std::filesystem::path folder = std::filesystem::temp_directory_path() /
-                                             ("formflight_peer_" + std::to_string(::getpid()));
+        const std::filesystem::path folder =
+            std::filesystem::temp_directory_path() / ("formflight_peer_" + std::to_string(::getpid()));
         std::filesystem::create_directories(folder);
         for (const auto& spec : o.peers) {
           const auto [method, tolerance] = method_and_tolerance(spec);
@@ -236,10 +240,12 @@ int bench_propagate(const PropagateOptions& o) {
 void add_bench_propagate_command(CLI::App& bench, int& exit_code) {
   auto o = std::make_shared<PropagateOptions>();
   o->peer_binary = executable_folder() + "/bench/odeint_peer";
-  CLI::App* cmd = bench.add_subcommand("propagate", "the paper's full two-satellite run with each integrator (and --peer: Boost.odeint)");
+  CLI::App* cmd = bench.add_subcommand(
+      "propagate", "the paper's full two-satellite run with each integrator (and --peer: Boost.odeint)");
   cmd->add_option("--span", o->span_tu, "simulated time, tu (the paper: 1e5)")->capture_default_str();
   cmd->add_option("--sample", o->sample_tu, "theta sampling interval, tu")->capture_default_str();
-  cmd->add_option("--reference-tolerance", o->reference_tolerance, "dop853 tolerance of the reference run")->capture_default_str();
+  cmd->add_option("--reference-tolerance", o->reference_tolerance, "dop853 tolerance of the reference run")
+      ->capture_default_str();
   cmd->add_option("--ours", o->ours, "METHOD:TOLERANCE runs of formflight")->capture_default_str();
   cmd->add_option("--peers", o->peers, "bs|rkf78:TOLERANCE runs of the odeint peer")->capture_default_str();
   cmd->add_flag("--peer", o->peer, "also run the Boost.odeint + GeographicLib peer");

@@ -73,23 +73,28 @@ int bench_memory(const ResourceOptions& o) {
     const auto tiny = scratch.write("tiny.toml", full_model_scenario(2, 1.0));
     const auto render = scratch.write("render.toml", kRenderScenario);
     std::printf("bench memory: peak resident set (ru_maxrss of the child process)\n");
-    const ChildRun base = run_child({self(), "run", tiny.string(), "--out", (scratch.path() / "tiny").string(), "--quiet"});
+    const ChildRun base =
+        run_child({self(), "run", tiny.string(), "--out", (scratch.path() / "tiny").string(), "--quiet"});
     std::printf("formflight run, full model, 1 tu (process and libraries): %.1f MB\n", base.peak_rss_mb);
-    const ChildRun run = run_child({self(), "run", full.string(), "--out", (scratch.path() / "full").string(), "--quiet"});
+    const ChildRun run =
+        run_child({self(), "run", full.string(), "--out", (scratch.path() / "full").string(), "--quiet"});
     std::uintmax_t csv_bytes = 0;
     std::error_code ec;
     csv_bytes = std::filesystem::file_size(scratch.path() / "full" / "timeseries.csv", ec);
-    std::printf("formflight run, full model, %.6g tu: %s, %.1f MB (x%.2f the 1 tu run), %.1f s CPU, timeseries.csv %.0f MB\n",
-                o.span_tu, run.ok ? "ok" : "FAILED", run.peak_rss_mb, run.peak_rss_mb / base.peak_rss_mb, run.cpu_s,
-                static_cast<double>(csv_bytes) / 1e6);
+    std::printf(
+        "formflight run, full model, %.6g tu: %s, %.1f MB (x%.2f the 1 tu run), %.1f s CPU, timeseries.csv %.0f MB\n",
+        o.span_tu, run.ok ? "ok" : "FAILED", run.peak_rss_mb, run.peak_rss_mb / base.peak_rss_mb, run.cpu_s,
+        static_cast<double>(csv_bytes) / 1e6);
     std::fflush(stdout);
     char duration[32];
     std::snprintf(duration, sizeof duration, "%g", o.render_duration_s);
-    const ChildRun video = run_child({self(), "render", render.string(), "--out", (scratch.path() / "video.mp4").string(),
-                                      "--duration", duration, "--size", o.render_size, "--quiet"});
-    std::printf("formflight render, tandem J2, %s s of video at %s, 30 fps: %s, %.1f MB (x%.2f the 1 tu run), %.1f s wall\n",
-                duration, o.render_size.c_str(), video.ok ? "ok" : "FAILED", video.peak_rss_mb,
-                video.peak_rss_mb / base.peak_rss_mb, video.wall_s);
+    const ChildRun video =
+        run_child({self(), "render", render.string(), "--out", (scratch.path() / "video.mp4").string(), "--duration",
+                   duration, "--size", o.render_size, "--quiet"});
+    std::printf(
+        "formflight render, tandem J2, %s s of video at %s, 30 fps: %s, %.1f MB (x%.2f the 1 tu run), %.1f s wall\n",
+        duration, o.render_size.c_str(), video.ok ? "ok" : "FAILED", video.peak_rss_mb,
+        video.peak_rss_mb / base.peak_rss_mb, video.wall_s);
     return run.ok && video.ok && base.ok ? kExitOk : kExitFailure;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "formflight bench memory: %s\n", e.what());
@@ -113,10 +118,11 @@ int bench_startup(const ResourceOptions& o) {
       floor.push_back(seconds_to_first_stderr_line({"/bin/sh", "-c", "echo ready >&2"}));
     }
     const double ours_s = median(ours), floor_s = median(floor);
-    std::printf("bench startup: fork to the first progress line of `formflight run` (full model, 36x36 field read), "
-                "median of %d: %.3f s (min %.3f, max %.3f); fork + exec of /bin/sh to its first line: %.4f s; ratio %.0f\n",
-                o.repeat, ours_s, *std::min_element(ours.begin(), ours.end()), *std::max_element(ours.begin(), ours.end()),
-                floor_s, ours_s / floor_s);
+    std::printf(
+        "bench startup: fork to the first progress line of `formflight run` (full model, 36x36 field read), "
+        "median of %d: %.3f s (min %.3f, max %.3f); fork + exec of /bin/sh to its first line: %.4f s; ratio %.0f\n",
+        o.repeat, ours_s, *std::min_element(ours.begin(), ours.end()), *std::max_element(ours.begin(), ours.end()),
+        floor_s, ours_s / floor_s);
     return ours_s > 0 ? kExitOk : kExitFailure;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "formflight bench startup: %s\n", e.what());
@@ -134,7 +140,9 @@ void add_bench_resources_commands(CLI::App& bench, int& exit_code) {
   memory->add_option("--render-size", o->render_size, "video size")->capture_default_str();
   memory->callback([o, &exit_code] { exit_code = bench_memory(*o); });
   CLI::App* startup = bench.add_subcommand("startup", "time to the first progress line of `formflight run`");
-  startup->add_option("--repeat", o->repeat, "runs (the median is reported)")->capture_default_str()->check(CLI::Range(1, 100));
+  startup->add_option("--repeat", o->repeat, "runs (the median is reported)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
   startup->callback([o, &exit_code] { exit_code = bench_startup(*o); });
 }
 

@@ -60,14 +60,16 @@ int bench_scaling(const ScalingOptions& o) {
   try {
     if (!(o.span_tu > 0)) throw std::invalid_argument("--span must be positive");
     const double days = o.span_tu / units::day_tu;
-    std::printf("bench scaling: full model (EGM96 36x36 rotating + Sun + Moon + thrust 1e-6, mean direction), "
-                "span %.6g tu (%.2f days), default integrator per N; gravity kernel %s\n",
-                o.span_tu, days,
-                SphericalHarmonicGravity::lanes_supported(GravityLanes::avx512) ? "8 lanes (AVX-512F)"
-                : SphericalHarmonicGravity::lanes_supported(GravityLanes::avx2) ? "4 lanes (AVX2)"
-                                                                                 : "scalar");
-    std::printf("| N | integrator | evaluations/day | days per CPU s | days per wall s | CPU us per evaluation "
-                "per satellite | scalar gravity: days per CPU s | batched / scalar |\n|---|---|---|---|---|---|---|---|\n");
+    std::printf(
+        "bench scaling: full model (EGM96 36x36 rotating + Sun + Moon + thrust 1e-6, mean direction), "
+        "span %.6g tu (%.2f days), default integrator per N; gravity kernel %s\n",
+        o.span_tu, days,
+        SphericalHarmonicGravity::lanes_supported(GravityLanes::avx512) ? "8 lanes (AVX-512F)"
+        : SphericalHarmonicGravity::lanes_supported(GravityLanes::avx2) ? "4 lanes (AVX2)"
+                                                                        : "scalar");
+    std::printf(
+        "| N | integrator | evaluations/day | days per CPU s | days per wall s | CPU us per evaluation "
+        "per satellite | scalar gravity: days per CPU s | batched / scalar |\n|---|---|---|---|---|---|---|---|\n");
     double first_cost = 0.0;
     for (int n : o.satellites) {
       const Scenario scenario =

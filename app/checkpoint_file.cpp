@@ -73,11 +73,12 @@ Checkpoint read_checkpoint(const std::filesystem::path& file, const std::string&
     StateReader in(std::string_view(bytes).substr(kMagic.size()));
     const std::uint64_t version = in.u64();
     if (version != kCheckpointVersion)
-      throw CheckpointError(where + "checkpoint version " + std::to_string(version) + ", this formflight reads version " +
-                            std::to_string(kCheckpointVersion));
+      throw CheckpointError(where + "checkpoint version " + std::to_string(version) +
+                            ", this formflight reads version " + std::to_string(kCheckpointVersion));
     if (in.u64() != kByteOrder) throw CheckpointError(where + "checkpoint written on a machine of another byte order");
     c.command = in.text();
-    if (c.command != command) throw CheckpointError(where + "checkpoint of 'formflight " + c.command + "', not of '" + command + "'");
+    if (c.command != command)
+      throw CheckpointError(where + "checkpoint of 'formflight " + c.command + "', not of '" + command + "'");
     c.input_hash = in.u64();
     c.input_path = in.text();
     const std::uint64_t n = in.u64();
@@ -85,7 +86,8 @@ Checkpoint read_checkpoint(const std::filesystem::path& file, const std::string&
     const std::size_t at = bytes.size() - in.remaining();
     c.payload = bytes.substr(at, n);
     StateReader trailer(std::string_view(bytes).substr(at + n));
-    if (trailer.u64() != hash_bytes(kFnvOffsetBasis, c.payload)) throw CheckpointError(where + "checkpoint damaged (hash mismatch)");
+    if (trailer.u64() != hash_bytes(kFnvOffsetBasis, c.payload))
+      throw CheckpointError(where + "checkpoint damaged (hash mismatch)");
   } catch (const StateFormatError& e) {
     throw CheckpointError(where + e.what());
   }
@@ -94,7 +96,8 @@ Checkpoint read_checkpoint(const std::filesystem::path& file, const std::string&
 
 void require_same_inputs(const Checkpoint& checkpoint, std::uint64_t input_hash, const std::filesystem::path& file) {
   if (checkpoint.input_hash != input_hash)
-    throw CheckpointError(file.string() + ": the scenario (or a file it reads) changed since the checkpoint was written; "
+    throw CheckpointError(file.string() +
+                          ": the scenario (or a file it reads) changed since the checkpoint was written; "
                           "cannot resume (start again without --resume)");
 }
 

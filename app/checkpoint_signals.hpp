@@ -19,7 +19,8 @@ class InterruptGuard {
   static int interrupt_signal();
 
  private:
-  struct sigaction old_int_ {}, old_term_ {}, old_xfsz_ {};
+  struct sigaction old_int_ {
+  }, old_term_{}, old_xfsz_{};
 };
 
 // For commands without checkpoints (render): ignore SIGXFSZ for the rest of the process, so that

@@ -13,8 +13,7 @@ FrameSinks::FrameSinks(std::vector<std::unique_ptr<FrameSink>> sinks) : sinks_(s
       throw std::invalid_argument("frame output: sinks of different frame sizes (" +
                                   std::to_string(sinks_.front()->width_px()) + "x" +
                                   std::to_string(sinks_.front()->height_px()) + " and " +
-                                  std::to_string(sink->width_px()) + "x" + std::to_string(sink->height_px()) +
-                                  ")");
+                                  std::to_string(sink->width_px()) + "x" + std::to_string(sink->height_px()) + ")");
     }
   }
 }

@@ -9,7 +9,9 @@
 
 namespace ff {
 
-std::filesystem::path frames_checkpoint_path(const std::filesystem::path& out_dir) { return out_dir / "checkpoint.ffck"; }
+std::filesystem::path frames_checkpoint_path(const std::filesystem::path& out_dir) {
+  return out_dir / "checkpoint.ffck";
+}
 
 void remove_frames_checkpoint(const std::filesystem::path& out_dir) {
   std::error_code ec;
@@ -17,7 +19,8 @@ void remove_frames_checkpoint(const std::filesystem::path& out_dir) {
   if (ec) throw IoError("cannot remove " + frames_checkpoint_path(out_dir).string() + ": " + ec.message());
 }
 
-std::string interrupted_line(const std::string& command, const FramesInterrupted& e, const std::filesystem::path& out_dir) {
+std::string interrupted_line(const std::string& command, const FramesInterrupted& e,
+                             const std::filesystem::path& out_dir) {
   return "formflight " + command + ": interrupted after " + std::to_string(e.frames_done) +
          " frames; checkpoint written; continue with: formflight " + command + " --resume " + out_dir.string();
 }
@@ -54,7 +57,8 @@ FramesOnDisk read_frames_checkpoint(const std::filesystem::path& out_dir, const 
     read_options(r);
     frames.frames_done = r.i64();
     const std::uint64_t n = r.u64();
-    if (n > r.remaining() / sizeof(std::uint64_t) || static_cast<long long>(n) != frames.frames_done || frames.frames_done < 0)
+    if (n > r.remaining() / sizeof(std::uint64_t) || static_cast<long long>(n) != frames.frames_done ||
+        frames.frames_done < 0)
       throw StateFormatError("checkpoint: inconsistent frame count");
     frames.image_hashes.resize(n);
     for (std::uint64_t& h : frames.image_hashes) h = r.u64();
@@ -84,7 +88,9 @@ void FrameCheckpointer::frame_written(long long frames, const std::vector<std::u
 
 ResumingFrameSink::ResumingFrameSink(std::unique_ptr<FrameSink> inner, long long resume_from,
                                      std::vector<std::uint64_t> resume_hashes, Written on_written)
-    : inner_(std::move(inner)), resume_from_(resume_from), resume_hashes_(std::move(resume_hashes)),
+    : inner_(std::move(inner)),
+      resume_from_(resume_from),
+      resume_hashes_(std::move(resume_hashes)),
       on_written_(std::move(on_written)) {}
 
 void ResumingFrameSink::write(const std::uint8_t* rgba) {

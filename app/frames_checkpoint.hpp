@@ -57,7 +57,8 @@ class FramesInterrupted : public std::runtime_error {
 // frames; checkpoint written; continue with: formflight COMMAND --resume DIR", and a failure
 // "formflight COMMAND: WHAT", ending in "(the last checkpoint is kept: formflight COMMAND --resume
 // DIR)" when out_dir holds a checkpoint.
-std::string interrupted_line(const std::string& command, const FramesInterrupted& e, const std::filesystem::path& out_dir);
+std::string interrupted_line(const std::string& command, const FramesInterrupted& e,
+                             const std::filesystem::path& out_dir);
 std::string failure_line(const std::string& command, const std::string& what, const std::filesystem::path& out_dir);
 
 // A resumed run drew another image than the one on disk: what() names the frame.

@@ -99,11 +99,14 @@ int bench_live(const LiveBenchOptions& o) {
     if (!client.error.empty()) throw std::runtime_error(client.error);
     std::vector<double> l = client.latency_ms;
     std::sort(l.begin(), l.end());
-    auto at = [&](double p) { return l[std::min(l.size() - 1, static_cast<std::size_t>(p * static_cast<double>(l.size())))]; };
-    std::printf("bench live %s, session fps %d: client received %.1f frames/s (%lld frames, JPEG %.0f kB); "
-                "session drew %.1f frames/s (%lld rebases)\n",
-                o.size.c_str(), o.fps, static_cast<double>(client.frames) / client.frames_s, client.frames,
-                static_cast<double>(client.jpeg_bytes) / 1e3, static_cast<double>(r.frames) / r.wall_s, r.pacer_rebases);
+    auto at = [&](double p) {
+      return l[std::min(l.size() - 1, static_cast<std::size_t>(p * static_cast<double>(l.size())))];
+    };
+    std::printf(
+        "bench live %s, session fps %d: client received %.1f frames/s (%lld frames, JPEG %.0f kB); "
+        "session drew %.1f frames/s (%lld rebases)\n",
+        o.size.c_str(), o.fps, static_cast<double>(client.frames) / client.frames_s, client.frames,
+        static_cast<double>(client.jpeg_bytes) / 1e3, static_cast<double>(r.frames) / r.wall_s, r.pacer_rebases);
     std::printf("input-to-photon latency over %zu moves: median %.1f ms, p90 %.1f ms, max %.1f ms\n", l.size(), at(0.5),
                 at(0.9), l.back());
     return kExitOk;
@@ -117,12 +120,21 @@ int bench_live(const LiveBenchOptions& o) {
 
 void add_live_bench_command(CLI::App& bench, int& exit_code) {
   auto o = std::make_shared<LiveBenchOptions>();
-  CLI::App* live = bench.add_subcommand("live", "frame rate and input-to-photon latency of `formflight live` on loopback");
+  CLI::App* live =
+      bench.add_subcommand("live", "frame rate and input-to-photon latency of `formflight live` on loopback");
   live->add_option("--size", o->size, "WIDTHxHEIGHT")->capture_default_str();
-  live->add_option("--fps", o->fps, "the session's frame rate (its wall-clock pacing), a whole number 1..120")->capture_default_str()->check(CLI::Range(1, 120));
-  live->add_option("--frames", o->frames, "frames to pull for the frame rate")->capture_default_str()->check(CLI::Range(1LL, 100000LL));
-  live->add_option("--trials", o->trials, "pointer moves for the latency")->capture_default_str()->check(CLI::Range(1, 10000));
-  live->add_option("--gl", o->gl, "osmesa | egl | automatic")->capture_default_str()->check(CLI::IsMember({"osmesa", "egl", "automatic"}));
+  live->add_option("--fps", o->fps, "the session's frame rate (its wall-clock pacing), a whole number 1..120")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 120));
+  live->add_option("--frames", o->frames, "frames to pull for the frame rate")
+      ->capture_default_str()
+      ->check(CLI::Range(1LL, 100000LL));
+  live->add_option("--trials", o->trials, "pointer moves for the latency")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000));
+  live->add_option("--gl", o->gl, "osmesa | egl | automatic")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"osmesa", "egl", "automatic"}));
   live->callback([o, &exit_code] { exit_code = bench_live(*o); });
 }
 

@@ -94,18 +94,25 @@ int run_live(const LiveOptions& o) {
 
 void add_live_command(CLI::App& root, int& exit_code) {
   auto o = std::make_shared<LiveOptions>();
-  CLI::App* cmd = root.add_subcommand("live", "the interactive session: serve frames and take input over HTTP (docs/LIVE.md)");
+  CLI::App* cmd =
+      root.add_subcommand("live", "the interactive session: serve frames and take input over HTTP (docs/LIVE.md)");
   cmd->add_option("scenario", o->session.scenario_path, "scenario file (TOML)")->required();
-  cmd->add_option("--bind", o->bind, "address to listen on; any but loopback needs the printed token")->capture_default_str();
+  cmd->add_option("--bind", o->bind, "address to listen on; any but loopback needs the printed token")
+      ->capture_default_str();
   cmd->add_option("--port", o->port, "TCP port (0: any free one)")->capture_default_str()->check(CLI::Range(0, 65535));
   cmd->add_option("--size", o->session.size, "WIDTHxHEIGHT (even sides)")->capture_default_str();
   cmd->add_option("--fps", o->session.fps, "frames per second, a whole number 1..120")->capture_default_str();
-  cmd->add_option("--time-scale", o->session.time_scale, "simulated seconds per second (default: the scenario's duration in 60 s)");
-  cmd->add_option("--frames", o->session.max_frames, "stop after this many frames (default: at Ctrl+C)")->check(CLI::PositiveNumber);
+  cmd->add_option("--time-scale", o->session.time_scale,
+                  "simulated seconds per second (default: the scenario's duration in 60 s)");
+  cmd->add_option("--frames", o->session.max_frames, "stop after this many frames (default: at Ctrl+C)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--record", o->session.record, "write what the person did as a replay file");
   cmd->add_option("--hash-log", o->session.hash_log, "write 'frame N sim H image H' per frame");
-  cmd->add_option("--jpeg-quality", o->session.jpeg_quality, "JPEG quality of the stream, 1..100")->capture_default_str();
-  cmd->add_option("--gl", o->session.gl, "osmesa | egl | automatic")->capture_default_str()->check(CLI::IsMember({"osmesa", "egl", "automatic"}));
+  cmd->add_option("--jpeg-quality", o->session.jpeg_quality, "JPEG quality of the stream, 1..100")
+      ->capture_default_str();
+  cmd->add_option("--gl", o->session.gl, "osmesa | egl | automatic")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"osmesa", "egl", "automatic"}));
   cmd->add_flag("--window", o->window, "show a desktop window (GLFW; needs a display) instead of serving a page");
   cmd->callback([o, &exit_code] { exit_code = run_live(*o); });
 }

@@ -11,8 +11,8 @@ std::string encode_jpeg(const std::uint8_t* rgba, int width_px, int height_px, i
   if (!handle) throw std::runtime_error("JPEG: cannot start libjpeg-turbo");
   unsigned char* out = nullptr;
   unsigned long size = 0;
-  const int rc = tjCompress2(handle, rgba, width_px, 0, height_px, TJPF_RGBA, &out, &size, TJSAMP_420, quality,
-                             TJFLAG_FASTDCT);
+  const int rc =
+      tjCompress2(handle, rgba, width_px, 0, height_px, TJPF_RGBA, &out, &size, TJSAMP_420, quality, TJFLAG_FASTDCT);
   std::string jpeg;
   if (rc == 0) jpeg.assign(reinterpret_cast<const char*>(out), size);
   const std::string error = rc == 0 ? "" : tjGetErrorStr2(handle);
@@ -55,12 +55,14 @@ LiveFrameSlot::Encoded LiveFrameSlot::wait_newer(long long after, std::chrono::m
   std::shared_ptr<LiveFrame> frame;
   {
     std::unique_lock lock(mutex_);
-    const bool ready = published_.wait_for(lock, timeout, [&] { return closed_ || (latest_ && latest_->frame > after); });
+    const bool ready =
+        published_.wait_for(lock, timeout, [&] { return closed_ || (latest_ && latest_->frame > after); });
     if (!ready || closed_) return {};
     if (jpeg_frame_ == latest_->frame) return {jpeg_frame_, latest_->input_seq, jpeg_};
     frame = latest_;  // held by this client while it encodes, so the GL thread does not reuse it
   }
-  auto jpeg = std::make_shared<const std::string>(encode_jpeg(frame->rgba.data(), frame->width_px, frame->height_px, quality_));
+  auto jpeg =
+      std::make_shared<const std::string>(encode_jpeg(frame->rgba.data(), frame->width_px, frame->height_px, quality_));
   std::lock_guard lock(mutex_);
   if (frame->frame > jpeg_frame_) {
     jpeg_frame_ = frame->frame;

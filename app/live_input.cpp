@@ -3,8 +3,8 @@
 #include <cmath>
 #include <string>
 
-#include "app/replay_parser.hpp"
 #include "app/replay_parameters.hpp"
+#include "app/replay_parser.hpp"
 
 namespace ff {
 
@@ -44,7 +44,8 @@ bool is_clean_utf8(std::string_view s) {
 
 void check_range(double value, double limit, const char* what) {
   if (std::fabs(value) > limit)
-    fail(std::string(what) + " " + shortest_number(value) + " is out of range (|value| <= " + shortest_number(limit) + ")");
+    fail(std::string(what) + " " + shortest_number(value) + " is out of range (|value| <= " + shortest_number(limit) +
+         ")");
 }
 
 }  // namespace
@@ -72,8 +73,7 @@ InputEvent decode_input_line(std::string_view line) {
         fail("text must have 1 to " + std::to_string(kMaxInputTextBytes) + " bytes");
       if (!is_clean_utf8(e.text)) fail("text must be UTF-8 without control characters");
       break;
-    default:
-      break;
+    default: break;
   }
   return e;
 }

@@ -21,7 +21,7 @@ class LivePacer {
   void advance() { ++next_frame_; }
 
   long long next_frame() const { return next_frame_; }
-  double due_s() const;            // when the next frame is due
+  double due_s() const;                           // when the next frame is due
   long long rebases() const { return rebases_; }  // how often the schedule was given up
 
  private:

@@ -83,8 +83,8 @@ class LiveProducer {
   std::condition_variable changed_;
   std::deque<LiveFrameSnapshots> queue_;
   std::multimap<long long, LiveChange> scheduled_;  // by frame; equal keys keep their order
-  long long begun_ = 0;     // frames below this have taken their changes
-  long long finished_ = -1;  // the last frame the display has finished
+  long long begun_ = 0;                             // frames below this have taken their changes
+  long long finished_ = -1;                         // the last frame the display has finished
   std::exception_ptr error_;
   bool done_ = false, stop_ = false;
   RunStatus status_ = RunStatus::ok;

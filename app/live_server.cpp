@@ -121,7 +121,8 @@ struct LiveServer::Impl {
       : options(std::move(o)), frames(f), inbox(i), state(s) {}
 
   bool allowed(const httplib::Request& req, int port) const {
-    if (!options.token.empty()) return req.has_param("token") && same_secret(req.get_param_value("token"), options.token);
+    if (!options.token.empty())
+      return req.has_param("token") && same_secret(req.get_param_value("token"), options.token);
     const std::string host = req.get_header_value("Host");
     const std::size_t colon = host.rfind(':');
     if (colon == std::string::npos || host.substr(colon + 1) != std::to_string(port)) return false;

@@ -66,9 +66,9 @@ class LiveStateBoard {
 
 struct LiveServerOptions {
   std::string bind = "127.0.0.1";
-  int port = 8080;          // 0: any free port
-  std::string token;        // empty: no token (loopback binds)
-  std::string page_html;    // served at /
+  int port = 8080;        // 0: any free port
+  std::string token;      // empty: no token (loopback binds)
+  std::string page_html;  // served at /
   std::size_t max_clients = 4;
 };
 

@@ -71,7 +71,8 @@ struct LiveSession::Impl {
   // then time-scale).
   void record_change(long long q, const LiveChange& change) {
     if (change.parameters) {
-      for (const auto& [name, value] : applied_values(*change.parameters, recorded_state)) recorder->overlay_applied(q, name, value);
+      for (const auto& [name, value] : applied_values(*change.parameters, recorded_state))
+        recorder->overlay_applied(q, name, value);
       recorded_state.apply(*change.parameters);
     }
     if (change.time_scale) recorder->overlay_applied(q, "time-scale", shortest_number(*change.time_scale));
@@ -83,22 +84,24 @@ struct LiveSession::Impl {
                     ",\"t_days\":" + format_number(s.t_tu * units::time_unit_s / 86400.0) +
                     ",\"time_scale\":" + format_number(s.time_scale) + ",\"input_seq\":" + std::to_string(input_seq);
     if (s.thrust_terms.size() == 1)
-      j += ",\"epsilon\":" + format_number(s.thrust_terms[0].coefficient) + ",\"power\":" + format_number(s.thrust_terms[0].power);
+      j += ",\"epsilon\":" + format_number(s.thrust_terms[0].coefficient) +
+           ",\"power\":" + format_number(s.thrust_terms[0].power);
     j += ",\"thrust_terms\":[";
     for (std::size_t i = 0; i < s.thrust_terms.size(); ++i)
       j += std::string(i ? "," : "") + "[" + format_number(s.thrust_terms[i].coefficient) + "," +
            format_number(s.thrust_terms[i].power) + "]";
     j += "],\"thrusters\":[";
-    for (std::size_t i = 0; i < s.has_thruster.size(); ++i) j += std::string(i ? "," : "") + (s.has_thruster[i] ? "true" : "false");
+    for (std::size_t i = 0; i < s.has_thruster.size(); ++i)
+      j += std::string(i ? "," : "") + (s.has_thruster[i] ? "true" : "false");
     j += std::string("],\"gravity\":\"") + to_string(s.gravity) + "\",\"width\":" + std::to_string(settings.width_px) +
          ",\"height\":" + std::to_string(settings.height_px) + ",\"widgets\":{";
     bool first = true;
     for (const std::string& path : overlay->widget_paths()) {
       const auto r = overlay->widget_rect(path);
       if (!r) continue;
-      j += std::string(first ? "" : ",") + json_string(path) + ":[" + format_number(r->x_min) + "," + format_number(r->y_min) +
-           "," + format_number(r->x_max) + "," + format_number(r->y_max) + "," + format_number(r->track_x_min) + "," +
-           format_number(r->track_x_max) + "]";
+      j += std::string(first ? "" : ",") + json_string(path) + ":[" + format_number(r->x_min) + "," +
+           format_number(r->y_min) + "," + format_number(r->x_max) + "," + format_number(r->y_max) + "," +
+           format_number(r->track_x_min) + "," + format_number(r->track_x_max) + "]";
       first = false;
     }
     return j + "}}";
@@ -190,7 +193,8 @@ LiveSessionResult LiveSession::run(const std::atomic<bool>& stop) {
       const long long applied_at = m.producer->submit(q + 1, change);
       // Lockstep: the change lands on frame q + 1, which a recording says with an `applied` line
       // in frame q's block (docs/REPLAY.md, "Recordings").
-      if (applied_at != q + 1) throw std::logic_error("live: a change of frame q landed on frame " + std::to_string(applied_at));
+      if (applied_at != q + 1)
+        throw std::logic_error("live: a change of frame q landed on frame " + std::to_string(applied_at));
       if (m.recorder) m.record_change(q, change);
     }
     m.producer->finish_frame(q);

@@ -29,11 +29,11 @@ namespace ff {
 struct LiveSessionOptions {
   std::string scenario_path;
   std::string size = "1280x720", gl = "automatic";
-  double fps = 30.0;            // frames per wall second (and ImGui's clock), 1..120
-  double time_scale = 0.0;      // simulated s per wall s; 0: the scenario's duration in 60 s
-  long long max_frames = 0;     // 0: until stopped
-  std::string record;           // replay file to write, or empty
-  std::string hash_log;         // per-frame hash file to write, or empty
+  double fps = 30.0;         // frames per wall second (and ImGui's clock), 1..120
+  double time_scale = 0.0;   // simulated s per wall s; 0: the scenario's duration in 60 s
+  long long max_frames = 0;  // 0: until stopped
+  std::string record;        // replay file to write, or empty
+  std::string hash_log;      // per-frame hash file to write, or empty
   int jpeg_quality = 80;
 };
 

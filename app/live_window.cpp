@@ -39,10 +39,14 @@ bool key_of(int glfw_key, OverlayKey& key) {
     case GLFW_KEY_X: key = OverlayKey::x; return true;
     case GLFW_KEY_Y: key = OverlayKey::y; return true;
     case GLFW_KEY_Z: key = OverlayKey::z; return true;
-    case GLFW_KEY_LEFT_CONTROL: case GLFW_KEY_RIGHT_CONTROL: key = OverlayKey::ctrl; return true;
-    case GLFW_KEY_LEFT_SHIFT: case GLFW_KEY_RIGHT_SHIFT: key = OverlayKey::shift; return true;
-    case GLFW_KEY_LEFT_ALT: case GLFW_KEY_RIGHT_ALT: key = OverlayKey::alt; return true;
-    case GLFW_KEY_LEFT_SUPER: case GLFW_KEY_RIGHT_SUPER: key = OverlayKey::super; return true;
+    case GLFW_KEY_LEFT_CONTROL:
+    case GLFW_KEY_RIGHT_CONTROL: key = OverlayKey::ctrl; return true;
+    case GLFW_KEY_LEFT_SHIFT:
+    case GLFW_KEY_RIGHT_SHIFT: key = OverlayKey::shift; return true;
+    case GLFW_KEY_LEFT_ALT:
+    case GLFW_KEY_RIGHT_ALT: key = OverlayKey::alt; return true;
+    case GLFW_KEY_LEFT_SUPER:
+    case GLFW_KEY_RIGHT_SUPER: key = OverlayKey::super; return true;
     default: return false;
   }
 }
@@ -52,7 +56,8 @@ std::string utf8_of(unsigned cp) {
   if (cp < 0x80) s += static_cast<char>(cp);
   else if (cp < 0x800) s += {static_cast<char>(0xc0 | (cp >> 6)), static_cast<char>(0x80 | (cp & 0x3f))};
   else if (cp < 0x10000)
-    s += {static_cast<char>(0xe0 | (cp >> 12)), static_cast<char>(0x80 | ((cp >> 6) & 0x3f)), static_cast<char>(0x80 | (cp & 0x3f))};
+    s += {static_cast<char>(0xe0 | (cp >> 12)), static_cast<char>(0x80 | ((cp >> 6) & 0x3f)),
+          static_cast<char>(0x80 | (cp & 0x3f))};
   else
     s += {static_cast<char>(0xf0 | (cp >> 18)), static_cast<char>(0x80 | ((cp >> 12) & 0x3f)),
           static_cast<char>(0x80 | ((cp >> 6) & 0x3f)), static_cast<char>(0x80 | (cp & 0x3f))};
@@ -93,14 +98,17 @@ struct LiveWindow::Impl {
   }
 };
 
-LiveWindow::LiveWindow(int width_px, int height_px, LiveInbox& inbox) : impl_(std::make_unique<Impl>(width_px, height_px, inbox)) {
-  if (!glfwInit()) throw std::runtime_error("--window: no display (GLFW cannot start; DISPLAY or WAYLAND_DISPLAY unset?)");
+LiveWindow::LiveWindow(int width_px, int height_px, LiveInbox& inbox)
+    : impl_(std::make_unique<Impl>(width_px, height_px, inbox)) {
+  if (!glfwInit())
+    throw std::runtime_error("--window: no display (GLFW cannot start; DISPLAY or WAYLAND_DISPLAY unset?)");
   glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
   release_egl_context();  // glfwCreateWindow makes the new context current
   impl_->window = glfwCreateWindow(width_px, height_px, "formflight live", nullptr, nullptr);
   if (!impl_->window) {
     glfwTerminate();
-    throw std::runtime_error("--window: GLFW cannot open a " + std::to_string(width_px) + "x" + std::to_string(height_px) + " window");
+    throw std::runtime_error("--window: GLFW cannot open a " + std::to_string(width_px) + "x" +
+                             std::to_string(height_px) + " window");
   }
   glfwMakeContextCurrent(impl_->window);
   glfwSwapInterval(0);  // the session paces itself
@@ -119,13 +127,15 @@ LiveWindow::LiveWindow(int width_px, int height_px, LiveInbox& inbox) : impl_(st
     Impl& m = Impl::of(w);
     int ww = 0, wh = 0;
     glfwGetWindowSize(w, &ww, &wh);
-    const double sx = ww > 0 ? static_cast<double>(m.width_px) / ww : 1.0, sy = wh > 0 ? static_cast<double>(m.height_px) / wh : 1.0;
+    const double sx = ww > 0 ? static_cast<double>(m.width_px) / ww : 1.0,
+                 sy = wh > 0 ? static_cast<double>(m.height_px) / wh : 1.0;
     m.send(InputEvent::move(static_cast<float>(x * sx), static_cast<float>(y * sy)));
   });
   glfwSetMouseButtonCallback(impl_->window, [](GLFWwindow* w, int button, int action, int) {
     if (button > 2 || action == GLFW_REPEAT) return;
-    const auto b = button == GLFW_MOUSE_BUTTON_LEFT ? render::MouseButton::left
-                   : button == GLFW_MOUSE_BUTTON_RIGHT ? render::MouseButton::right : render::MouseButton::middle;
+    const auto b = button == GLFW_MOUSE_BUTTON_LEFT    ? render::MouseButton::left
+                   : button == GLFW_MOUSE_BUTTON_RIGHT ? render::MouseButton::right
+                                                       : render::MouseButton::middle;
     Impl::of(w).send(action == GLFW_PRESS ? InputEvent::press(b) : InputEvent::release(b));
   });
   glfwSetScrollCallback(impl_->window, [](GLFWwindow* w, double dx, double dy) {
@@ -137,7 +147,9 @@ LiveWindow::LiveWindow(int width_px, int height_px, LiveInbox& inbox) : impl_(st
     Impl::of(w).send(action == GLFW_PRESS ? InputEvent::key_down(key) : InputEvent::key_up(key));
   });
   glfwSetCharCallback(impl_->window, [](GLFWwindow* w, unsigned cp) {
-    if (cp < 0x20 || cp == '"' || cp == '\\' || (cp >= 0x7f && cp < 0xa0) || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff)) return;
+    if (cp < 0x20 || cp == '"' || cp == '\\' || (cp >= 0x7f && cp < 0xa0) || cp > 0x10ffff ||
+        (cp >= 0xd800 && cp <= 0xdfff))
+      return;
     Impl::of(w).send(InputEvent::typed(utf8_of(cp)));
   });
 }
@@ -155,8 +167,10 @@ bool LiveWindow::show(const LiveFrame& frame) {
   glfwGetFramebufferSize(m.window, &fw, &fh);
   m.viewport(0, 0, fw, fh);
   m.raster_pos(-1.0f, 1.0f);
-  m.pixel_zoom(static_cast<float>(fw) / static_cast<float>(frame.width_px), -static_cast<float>(fh) / static_cast<float>(frame.height_px));
-  m.draw_pixels(frame.width_px, frame.height_px, 0x1908 /* GL_RGBA */, 0x1401 /* GL_UNSIGNED_BYTE */, frame.rgba.data());
+  m.pixel_zoom(static_cast<float>(fw) / static_cast<float>(frame.width_px),
+               -static_cast<float>(fh) / static_cast<float>(frame.height_px));
+  m.draw_pixels(frame.width_px, frame.height_px, 0x1908 /* GL_RGBA */, 0x1401 /* GL_UNSIGNED_BYTE */,
+                frame.rgba.data());
   glfwSwapBuffers(m.window);
   glfwMakeContextCurrent(nullptr);
   glfwPollEvents();

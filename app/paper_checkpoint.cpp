@@ -51,7 +51,8 @@ void save_result(StateWriter& w, const ExperimentResult& x) {
   w.f64(x.wall_seconds);
   w.f64(x.a_km);
   w.f64(x.theta_dot0_rad_tu);
-  for (const std::vector<double>* v : {&x.t_tu, &x.theta_rad, &x.e1, &x.e2, &x.etilde, &x.distance_km, &x.theta_avg_rad})
+  for (const std::vector<double>* v :
+       {&x.t_tu, &x.theta_rad, &x.e1, &x.e2, &x.etilde, &x.distance_km, &x.theta_avg_rad})
     w.doubles(*v);
   w.tag("pairs");
   w.u64(x.pairs.size());
@@ -79,8 +80,8 @@ void save_result(StateWriter& w, const ExperimentResult& x) {
     for (const auto& p : snap)
       for (double v : p) w.f64(v);
   }
-  for (double v : {x.out_of_plane_ratio, x.pair_distance_min_km, x.pair_distance_max_km, x.size_start_km,
-                   x.size_end_km, x.theta_max_abs})
+  for (double v : {x.out_of_plane_ratio, x.pair_distance_min_km, x.pair_distance_max_km, x.size_start_km, x.size_end_km,
+                   x.theta_max_abs})
     w.f64(v);
   w.tag("end");
 }
@@ -112,9 +113,9 @@ ExperimentResult load_result(StateReader& r, const ExperimentSpec& spec) {
   x.pairs.resize(bounded_count(r, 12 * sizeof(double)));
   for (PairSummary& p : x.pairs) {
     p.k = static_cast<std::size_t>(r.u64());
-    for (double* v : {&p.theta_period_tu, &p.theta_period_analytic_tu, &p.theta_amplitude_rad, &p.theta_mean_rad,
-                      &p.etilde_mean, &p.etilde_min, &p.etilde_max, &p.distance_min_km, &p.distance_max_km,
-                      &p.a_mean_km})
+    for (double* v :
+         {&p.theta_period_tu, &p.theta_period_analytic_tu, &p.theta_amplitude_rad, &p.theta_mean_rad, &p.etilde_mean,
+          &p.etilde_min, &p.etilde_max, &p.distance_min_km, &p.distance_max_km, &p.a_mean_km})
       *v = r.f64();
     p.theta_upward_crossings = static_cast<int>(r.i64());
   }
@@ -146,11 +147,14 @@ ExperimentResult load_result(StateReader& r, const ExperimentSpec& spec) {
 // The paper's own wording of require_same_inputs (there is no scenario file).
 void require_same_paper_inputs(const Checkpoint& c, std::uint64_t input_hash, const std::filesystem::path& file) {
   if (c.input_hash != input_hash)
-    throw CheckpointError(file.string() + ": the experiments (--quick, their spans) or the gravity field file changed "
+    throw CheckpointError(file.string() +
+                          ": the experiments (--quick, their spans) or the gravity field file changed "
                           "since the checkpoint was written; cannot resume (start again without --resume)");
 }
 
-std::filesystem::path run_file(const std::filesystem::path& out_dir) { return checkpoint_folder(out_dir) / "paper.ffck"; }
+std::filesystem::path run_file(const std::filesystem::path& out_dir) {
+  return checkpoint_folder(out_dir) / "paper.ffck";
+}
 std::filesystem::path experiment_file(const std::filesystem::path& out_dir, const std::string& id) {
   return checkpoint_folder(out_dir) / (id + ".ffck");
 }

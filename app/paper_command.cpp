@@ -20,7 +20,8 @@ void add_paper_command(CLI::App& root, int& exit_code) {
   CLI::App* cmd = root.add_subcommand("paper", "reproduce the paper's figures and numbers (report.md, report.html)");
   auto resume = std::make_shared<std::string>();
   cmd->add_option("--out", *out, "output folder (must be empty or absent unless --force)");
-  cmd->add_option("--resume", *resume, "continue the interrupted run whose output folder is DIR (finished experiments are kept)");
+  cmd->add_option("--resume", *resume,
+                  "continue the interrupted run whose output folder is DIR (finished experiments are kept)");
   cmd->add_flag("--quick", options->quick, "shorter runs (1e4 tu instead of 1e5 tu), every figure still drawn");
   cmd->add_flag("--force", options->force, "write into a non-empty folder, replacing the report's files");
   cmd->add_option("--jobs", options->jobs, "experiments run in parallel (default: hardware threads)")

@@ -255,12 +255,13 @@ std::vector<ExperimentSpec> paper_experiments(bool quick) {
     const std::string deg = std::to_string(static_cast<int>(i));
     add("full_i" + deg, "36x36 + Sun + Moon, two thrusters, i = " + deg + " deg", ForceModelKind::full, i);
   }
-  ExperimentSpec& none = add("full_i30_nothrust", "36x36 + Sun + Moon, no thrust, i = 30 deg", ForceModelKind::full, 30.0);
+  ExperimentSpec& none =
+      add("full_i30_nothrust", "36x36 + Sun + Moon, no thrust, i = 30 deg", ForceModelKind::full, 30.0);
   none.epsilon = 0.0;
   none.duration_tu = quick ? 5e3 : 2e4;
   // The triangle: the paper does not state its force model; J2, as assets/scenarios/triangle.toml.
-  ExperimentSpec& tri = add("triangle_j2", "three satellites, J2, mean-direction thrusters, i = 30 deg",
-                            ForceModelKind::j2, 30.0);
+  ExperimentSpec& tri =
+      add("triangle_j2", "three satellites, J2, mean-direction thrusters, i = 30 deg", ForceModelKind::j2, 30.0);
   tri.satellites = 3;
   add("j2_i30", "J2 only, two thrusters, i = 30 deg", ForceModelKind::j2, 30.0);
   add("twobody_i30", "two-body (point mass), two thrusters, i = 30 deg", ForceModelKind::two_body, 30.0);

@@ -21,10 +21,10 @@ struct ExperimentSpec {
   ForceModelKind model = ForceModelKind::full;
   int satellites = 2;
   double i_deg = 30.0;
-  double epsilon = 1e-6;     // thruster acceleration, GM_E/R_E^2 (0: no thrust)
-  bool one_thruster = false; // only satellite 2 thrusts
+  double epsilon = 1e-6;      // thruster acceleration, GM_E/R_E^2 (0: no thrust)
+  bool one_thruster = false;  // only satellite 2 thrusts
   double duration_tu = 1e5;
-  double sample_tu = 0.5;    // diagnostics (theta, e_k, etilde) every sample_tu
+  double sample_tu = 0.5;       // diagnostics (theta, e_k, etilde) every sample_tu
   double fine_sample_tu = 0.1;  // Hill-frame positions for the relative-orbit curves
   std::string method;           // integrator; empty: ff::default_integrator(satellites)
   double tolerance = 1e-12;
@@ -34,7 +34,7 @@ struct ExperimentSpec {
 // maximum of |orbit-averaged theta|.
 struct RelativeCurve {
   double t_centre_tu = 0.0;
-  double theta_rad = 0.0;  // the orbit-averaged theta at the maximum
+  double theta_rad = 0.0;               // the orbit-averaged theta at the maximum
   std::vector<float> x_km, y_km, z_km;  // radial, along-track, cross-track
 };
 
@@ -44,8 +44,8 @@ struct ExperimentResult {
   std::string forces;      // description of the force model
   std::string status = "ok";
   std::uint64_t force_evaluations = 0, steps = 0;
-  double wall_seconds = 0.0;  // only for timings.json (not deterministic)
-  double a_km = 0.0;          // recipe semi-major axis of satellite 1
+  double wall_seconds = 0.0;       // only for timings.json (not deterministic)
+  double a_km = 0.0;               // recipe semi-major axis of satellite 1
   double theta_dot0_rad_tu = 0.0;  // n2 - n1 at t = 0 (two-body mean motions)
   // Series every sample_tu: t, theta of pair (1,2), e_1, e_2, etilde_12, distance_12 (km).
   std::vector<double> t_tu, theta_rad, e1, e2, etilde, distance_km;
@@ -57,10 +57,10 @@ struct ExperimentResult {
   // snapshots[j][k] for snapshot j and satellite k, at snapshot_t_tu[j].
   std::vector<double> snapshot_t_tu;
   std::vector<std::vector<std::array<double, 3>>> snapshots;
-  double out_of_plane_ratio = 0.0;  // max |z| / max in-plane distance from the barycentre
+  double out_of_plane_ratio = 0.0;                                // max |z| / max in-plane distance from the barycentre
   double pair_distance_min_km = 0.0, pair_distance_max_km = 0.0;  // over all pairs and samples
-  double size_start_km = 0.0, size_end_km = 0.0;  // mean pair distance over the first and last 1000 tu
-  double theta_max_abs = 0.0;  // max |theta| of pair (1,2)
+  double size_start_km = 0.0, size_end_km = 0.0;                  // mean pair distance over the first and last 1000 tu
+  double theta_max_abs = 0.0;                                     // max |theta| of pair (1,2)
 };
 
 // Runs one experiment. progress(fraction in [0, 1]) is called now and then from this thread.

@@ -106,7 +106,8 @@ Figure theta_figure(std::string name, std::string title, std::vector<Series> ser
 Figure orbit_figure(std::string name, std::string title, const ExperimentResult& r, bool cross_track,
                     std::string caption) {
   Figure f{std::move(name), std::move(caption), 1400, 700};
-  PlotSpec p{"along-track offset (km)", cross_track ? "cross-track offset (km)" : "radial offset (km)", std::move(title)};
+  PlotSpec p{"along-track offset (km)", cross_track ? "cross-track offset (km)" : "radial offset (km)",
+             std::move(title)};
   p.equal_aspect = !cross_track;
   p.legend_outside = true;
   Series pos{"", kRed, false, 0.6}, neg{"", kBlue, false, 0.6};
@@ -147,10 +148,11 @@ std::vector<Figure> paper_figures(const std::vector<ExperimentResult>& results) 
       "fig02_theta_full_vs_j2", "theta: full field against J2, last 1.5 months of the run",
       {theta_series(j2, span - window2, span, "J2 only", kBlue, 2.6),
        theta_series(full, span - window2, span, "36x36 + Sun + Moon", kRed, 1.2)},
-      format("Fig. 2. Mean longitude difference theta over the last %.1f days of a %.0f tu (%.2f year) run, i = 30 deg, "
-             "delta_a = 1 km, e = 0.01, eps = 1e-6 g, two thrusters: 36x36 EGM96 + Sun + Moon (red) against J2 only "
-             "(blue, drawn wider underneath).",
-             window2 / days, span, span / units::julian_year_tu)));
+      format(
+          "Fig. 2. Mean longitude difference theta over the last %.1f days of a %.0f tu (%.2f year) run, i = 30 deg, "
+          "delta_a = 1 km, e = 0.01, eps = 1e-6 g, two thrusters: 36x36 EGM96 + Sun + Moon (red) against J2 only "
+          "(blue, drawn wider underneath).",
+          window2 / days, span, span / units::julian_year_tu)));
 
   // Fig. 3: the first three months, full field against two-body.
   const double window3 = std::min(91.3 * days, span);
@@ -176,10 +178,11 @@ std::vector<Figure> paper_figures(const std::vector<ExperimentResult>& results) 
       "fig04_theta_periods", "theta: full field, two-body and the analytic prediction",
       {theta_series(full, 0.0, window4, "36x36 + Sun + Moon ('True')", kRed, 1.4),
        theta_series(two_body, 0.0, window4, "two-body ('2B')", kBlue, 1.4), analytic},
-      format("Fig. 4. theta over %.0f tu: 36x36 + Sun + Moon (red), two-body (blue) and the harmonic solution of the "
-             "averaged theory, theta'(0)/omega sin(omega t) with omega^2 = 1.711 eps/(a etilde) and theta'(0) = n2 - n1 "
-             "of the initial osculating orbits (black, dashed; period %.1f tu).",
-             window4, units::two_pi / omega)));
+      format(
+          "Fig. 4. theta over %.0f tu: 36x36 + Sun + Moon (red), two-body (blue) and the harmonic solution of the "
+          "averaged theory, theta'(0)/omega sin(omega t) with omega^2 = 1.711 eps/(a etilde) and theta'(0) = n2 - n1 "
+          "of the initial osculating orbits (black, dashed; period %.1f tu).",
+          window4, units::two_pi / omega)));
 
   // Fig. 5: relative orbits at the first maximum and the first minimum of theta.
   {
@@ -193,10 +196,10 @@ std::vector<Figure> paper_figures(const std::vector<ExperimentResult>& results) 
       const char* label;
       Rgb color;
     };
-    for (const Pick& pick : {Pick{&full, true, "full field, theta max", kRed},
-                             Pick{&full, false, "full field, theta min", kOrange},
-                             Pick{&two_body, true, "two-body, theta max", kBlue},
-                             Pick{&two_body, false, "two-body, theta min", kPurple}}) {
+    for (const Pick& pick :
+         {Pick{&full, true, "full field, theta max", kRed}, Pick{&full, false, "full field, theta min", kOrange},
+          Pick{&two_body, true, "two-body, theta max", kBlue},
+          Pick{&two_body, false, "two-body, theta min", kPurple}}) {
       Series s{pick.label, pick.color, false, 1.8};
       if (const RelativeCurve* c = first_curve(*pick.r, pick.positive)) append_curve(s, *c, false);
       p.series.push_back(std::move(s));
@@ -259,24 +262,30 @@ std::vector<Figure> paper_figures(const std::vector<ExperimentResult>& results) 
   const std::string every =
       " One orbital period of satellite 1 centred on every maximum of |orbit-averaged theta| over %.0f tu, i = 30 deg, "
       "delta_a = 1 km, eps = 1e-6 g: %.0f curves (the paper: more than 1400, plotting rule not stated).";
-  figures.push_back(orbit_figure("fig08_curves_full_xy", "36x36 + Sun + Moon, two thrusters (xy)", full, false,
-                                 format(("Fig. 8. Potential up to J36 + Sun + Moon, xy-motion (along-track, radial), two "
-                                         "thrusters." + every).c_str(),
-                                        span, static_cast<double>(full.curves.size()))));
+  figures.push_back(
+      orbit_figure("fig08_curves_full_xy", "36x36 + Sun + Moon, two thrusters (xy)", full, false,
+                   format(("Fig. 8. Potential up to J36 + Sun + Moon, xy-motion (along-track, radial), two "
+                           "thrusters." +
+                           every)
+                              .c_str(),
+                          span, static_cast<double>(full.curves.size()))));
   figures.push_back(orbit_figure("fig09_curves_j2_xy", "J2 only, two thrusters (xy)", j2, false,
                                  format(("Fig. 9. J2 only, xy-motion, two thrusters." + every).c_str(), span,
                                         static_cast<double>(j2.curves.size()))));
-  figures.push_back(orbit_figure("fig10_curves_full_one_thruster_xy", "36x36 + Sun + Moon, one thruster (xy)", one,
-                                 false,
-                                 format(("Fig. 10. Potential up to J36 + Sun + Moon, xy-motion, one thruster (satellite "
-                                         "2)." + every).c_str(),
-                                        span, static_cast<double>(one.curves.size()))));
-  figures.push_back(orbit_figure("fig11_curves_full_xz", "36x36 + Sun + Moon, two thrusters (xz)", full, true,
-                                 format(("Fig. 11. Potential up to J36 + Sun + Moon, xz-motion (along-track, cross-track "
-                                         "with respect to satellite 1's osculating plane; the cross-track axis is stretched), two thrusters." +
-                                         every)
-                                            .c_str(),
-                                        span, static_cast<double>(full.curves.size()))));
+  figures.push_back(
+      orbit_figure("fig10_curves_full_one_thruster_xy", "36x36 + Sun + Moon, one thruster (xy)", one, false,
+                   format(("Fig. 10. Potential up to J36 + Sun + Moon, xy-motion, one thruster (satellite "
+                           "2)." +
+                           every)
+                              .c_str(),
+                          span, static_cast<double>(one.curves.size()))));
+  figures.push_back(orbit_figure(
+      "fig11_curves_full_xz", "36x36 + Sun + Moon, two thrusters (xz)", full, true,
+      format(("Fig. 11. Potential up to J36 + Sun + Moon, xz-motion (along-track, cross-track "
+              "with respect to satellite 1's osculating plane; the cross-track axis is stretched), two thrusters." +
+              every)
+                 .c_str(),
+             span, static_cast<double>(full.curves.size()))));
 
   // Fig. 12: the triangle around its barycentre, dots growing with time.
   {
@@ -292,7 +301,8 @@ std::vector<Figure> paper_figures(const std::vector<ExperimentResult>& results) 
       for (std::size_t j = 0; j < n_snap; ++j) {
         s.x.push_back(tri.snapshots[j][k][1]);
         s.y.push_back(tri.snapshots[j][k][0]);
-        s.sizes.push_back(0.25 + 0.9 * static_cast<double>(j) / static_cast<double>(std::max<std::size_t>(1, n_snap - 1)));
+        s.sizes.push_back(0.25 +
+                          0.9 * static_cast<double>(j) / static_cast<double>(std::max<std::size_t>(1, n_snap - 1)));
       }
       p.series.push_back(std::move(s));
     }
@@ -312,7 +322,8 @@ std::vector<Figure> paper_figures(const std::vector<ExperimentResult>& results) 
     f.caption = format(
         "Fig. 12. Three satellites (recipe: a + (k-1) km, omega + (k-1) 120 deg, M - (k-1) 120 deg, e = 0.01, i = 30 "
         "deg), J2, thrusters of 1e-6 g along the mean direction away from the other two, dop853; positions relative to "
-        "the barycentre in the barycentre's co-rotating frame at %.0f instants over %.0f tu, dots growing with time (small: "
+        "the barycentre in the barycentre's co-rotating frame at %.0f instants over %.0f tu, dots growing with time "
+        "(small: "
         "start, large: end); the triangle at the first snapshot (grey, dashed) and at the last (black).",
         static_cast<double>(n_snap), tri.spec.duration_tu);
     figures.push_back(std::move(f));

@@ -113,18 +113,17 @@ std::vector<Comparison> paper_comparisons(const std::vector<ExperimentResult>& r
   theta2 /= static_cast<double>(two_body.theta_rad.size());
   const double predicted_delta_km = p2b.a_mean_km * (theory::mean_delta_coeff() * p2b.etilde_mean +
                                                      theory::theta2_coeff() * theta2 / p2b.etilde_mean);
-  rows.push_back(compare("<Delta> (km): a (1.542 etilde + 0.1426 <theta^2>/etilde) vs two-body run",
-                         "1.542, 0.1426", predicted_delta_km, mean_of(two_body.distance_km), 0.03, true,
+  rows.push_back(compare("<Delta> (km): a (1.542 etilde + 0.1426 <theta^2>/etilde) vs two-body run", "1.542, 0.1426",
+                         predicted_delta_km, mean_of(two_body.distance_km), 0.03, true,
                          "second order in theta and etilde (paper: valid to O(theta^2)); theta ~ etilde here",
                          basis_of(two_body)));
 
   const std::string few = "\"the differences in the period length are only a few percent\" (Fig. 4): 5 %";
-  rows.push_back(compare("theta period (tu), analytic (a = 7000 km, etilde = 0.02, eps = 1e-6)", "eq. (thetaeqs)",
-                         theory::theta_period_tu_km(7000.0, 0.02, std::vector<PowerTerm>{{1.0, 1e-6}},
-                                                    theory::kBothThrustersFactor),
-                         p2b.theta_period_analytic_tu, 0.02, true,
-                         "the runs' mean a and etilde differ from 7000 km and 0.02 by under 1 %",
-                         "analytic, with the two-body run's mean a and etilde"));
+  rows.push_back(compare(
+      "theta period (tu), analytic (a = 7000 km, etilde = 0.02, eps = 1e-6)", "eq. (thetaeqs)",
+      theory::theta_period_tu_km(7000.0, 0.02, std::vector<PowerTerm>{{1.0, 1e-6}}, theory::kBothThrustersFactor),
+      p2b.theta_period_analytic_tu, 0.02, true, "the runs' mean a and etilde differ from 7000 km and 0.02 by under 1 %",
+      "analytic, with the two-body run's mean a and etilde"));
   for (const ExperimentResult* r : {&two_body, &j2, &full}) {
     const PairSummary& p = r->pairs.front();
     rows.push_back(compare("theta period (tu), " + model_name(r->spec.model) + " vs analytic", "a few percent",
@@ -177,8 +176,7 @@ std::vector<Comparison> paper_comparisons(const std::vector<ExperimentResult>& r
                          "bounded: |theta| <= 0.1 rad (5 etilde) for the whole run", basis_of(full)));
   rows.push_back(compare("max separation (km), no thrust / eps = 1e-6 g", "the thrust is needed", 1.0,
                          none.pairs.front().distance_max_km / pfull.distance_max_km, kNoBound, false,
-                         "shown for contrast (no bound): without thrust theta drifts at theta'(0)",
-                         basis_of(none)));
+                         "shown for contrast (no bound): without thrust theta drifts at theta'(0)", basis_of(none)));
   return rows;
 }
 

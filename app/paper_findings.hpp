@@ -12,16 +12,16 @@ namespace ff::paper {
 bool within(double ours, double reference, double tolerance, bool relative);
 
 struct Comparison {
-  std::string quantity;     // what is compared
-  std::string paper_text;   // the paper's statement ("1.542", "a few percent", ...)
-  double reference = 0.0;   // the number compared against
+  std::string quantity;    // what is compared
+  std::string paper_text;  // the paper's statement ("1.542", "a few percent", ...)
+  double reference = 0.0;  // the number compared against
   double ours = 0.0;
   double difference = 0.0;  // ours - reference (relative when `relative`)
   double tolerance = 0.0;
   bool relative = false;
   bool pass = false;
   std::string tolerance_reason;
-  std::string basis;        // experiment, integrator and tolerance behind `ours`
+  std::string basis;  // experiment, integrator and tolerance behind `ours`
 };
 
 struct InclinationRow {

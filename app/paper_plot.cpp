@@ -96,7 +96,8 @@ void draw_panel(const PlotSpec& p, int first_color) {
   }
   if (p.x_min < p.x_max) xr.lo = p.x_min, xr.hi = p.x_max;
   else xr.pad();
-  if (p.y_min < p.y_max) yr.lo = p.log_y ? std::log10(p.y_min) : p.y_min, yr.hi = p.log_y ? std::log10(p.y_max) : p.y_max;
+  if (p.y_min < p.y_max)
+    yr.lo = p.log_y ? std::log10(p.y_min) : p.y_min, yr.hi = p.log_y ? std::log10(p.y_max) : p.y_max;
   else {
     yr.pad();
     yr.hi += p.legend_headroom * (yr.hi - yr.lo);
@@ -170,13 +171,13 @@ void draw_panel(const PlotSpec& p, int first_color) {
   }
   PLFLT legend_w = 0.0, legend_h = 0.0;
   plschr(0.0, 1.0);
-  const PLINT position =
-      p.legend_outside ? PL_POSITION_RIGHT | PL_POSITION_OUTSIDE : PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE;
+  const PLINT position = p.legend_outside ? PL_POSITION_RIGHT | PL_POSITION_OUTSIDE
+                                          : PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE;
   pllegend(&legend_w, &legend_h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, position,
-           p.legend_outside ? 0.02 : 0.015, 0.015, 0.045, 0, 1, 1, 0, 0, n, opts.data(),
-           0.6, 1.0, 2.0, 0.0, text_colors.data(), texts.data(), box_colors.data(), box_patterns.data(),
-           box_scales.data(), box_line_widths.data(), line_colors.data(), line_styles.data(), line_widths.data(),
-           symbol_colors.data(), symbol_scales.data(), symbol_numbers.data(), symbols.data());
+           p.legend_outside ? 0.02 : 0.015, 0.015, 0.045, 0, 1, 1, 0, 0, n, opts.data(), 0.6, 1.0, 2.0, 0.0,
+           text_colors.data(), texts.data(), box_colors.data(), box_patterns.data(), box_scales.data(),
+           box_line_widths.data(), line_colors.data(), line_styles.data(), line_widths.data(), symbol_colors.data(),
+           symbol_scales.data(), symbol_numbers.data(), symbols.data());
 }
 
 void render_with_device(const Figure& f, const char* device, const std::filesystem::path& temp_path) {

@@ -21,8 +21,8 @@ struct Series {
       : label(std::move(label_)), color(color_), points(points_), width(width_) {}
   std::string label;  // empty: not in the legend
   Rgb color{0, 0, 0};
-  bool points = false;        // true: a symbol at each point, false: a polyline
-  double width = 1.5;         // line width (points: symbol scale factor)
+  bool points = false;  // true: a symbol at each point, false: a polyline
+  double width = 1.5;   // line width (points: symbol scale factor)
   bool dashed = false;
   std::vector<double> x, y;
   // Points only: a per-point symbol scale (empty: all `width`).
@@ -37,13 +37,14 @@ struct PlotSpec {
   std::string x_label, y_label, title;
   std::vector<Series> series;
   bool equal_aspect = false;  // same scale on both axes (orbits)
-  bool log_y = false;  // logarithmic y axis (lines only; y <= 0 breaks the line)
+  bool log_y = false;         // logarithmic y axis (lines only; y <= 0 breaks the line)
   // Axis limits; when x_min >= x_max (default) the range is the data's, padded by 4 %.
   double x_min = 0.0, x_max = 0.0, y_min = 0.0, y_max = 0.0;
   bool legend = true;
   bool legend_outside = false;
-  double legend_headroom = 0.0;  // automatic y range: this fraction of it added on top, for the legend  // legend right of the axes instead of inside the top-right corner
-  bool zero_line = false;  // a thin horizontal line at y = 0
+  double legend_headroom = 0.0;  // automatic y range: this fraction of it added on top, for the legend  // legend right
+                                 // of the axes instead of inside the top-right corner
+  bool zero_line = false;        // a thin horizontal line at y = 0
 };
 
 // A figure: one or more panels side by side.

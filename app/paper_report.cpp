@@ -15,10 +15,10 @@ namespace {
 
 struct Block {
   enum Kind { heading, paragraph, table, figure } kind;
-  std::string text;                         // heading / paragraph / figure caption
-  std::vector<std::string> header;          // table
+  std::string text;                 // heading / paragraph / figure caption
+  std::vector<std::string> header;  // table
   std::vector<std::vector<std::string>> rows;
-  std::string figure_name;                  // figure: file stem under figures/
+  std::string figure_name;  // figure: file stem under figures/
 };
 
 Block text_block(Block::Kind kind, std::string text) {
@@ -68,19 +68,21 @@ std::string reference_text(const Comparison& c) {
 
 std::vector<Block> blocks(const ReportInput& in) {
   std::vector<Block> b;
-  b.push_back(text_block(Block::heading, "formflight paper: Mikkola & Prioroc, \"Quasi-satellite dynamics in formation flight\""));
-  b.push_back(text_block(Block::paragraph,
-               std::string(in.quick ? "Quick run (--quick): the long experiments are shortened to 1e4 tu (3.4 months) "
-                                      "instead of the paper's 1e5 tu (2.6 years); every figure is still drawn. "
-                                    : "Full run: the paper's experiments over 1e5 tu (2.6 years). ") +
-                   "All runs: a = 7000 km, delta_a = 1 km, e = 0.01, omega of satellite k + (k-1) 360/N deg and M - "
-                   "(k-1) 360/N deg (mean longitudes equal at the start), constant repulsive thrusters eps = 1e-6 g "
-                   "(R12 = eps Delta) unless stated. Units: R_E = 6378.137 km, 1 tu = 806.811 s, 1 day = 107.088 tu. "
-                   "Wall times are in timings.json (they vary from run to run; this file does not)."));
+  b.push_back(text_block(Block::heading,
+                         "formflight paper: Mikkola & Prioroc, \"Quasi-satellite dynamics in formation flight\""));
+  b.push_back(text_block(
+      Block::paragraph,
+      std::string(in.quick ? "Quick run (--quick): the long experiments are shortened to 1e4 tu (3.4 months) "
+                             "instead of the paper's 1e5 tu (2.6 years); every figure is still drawn. "
+                           : "Full run: the paper's experiments over 1e5 tu (2.6 years). ") +
+          "All runs: a = 7000 km, delta_a = 1 km, e = 0.01, omega of satellite k + (k-1) 360/N deg and M - "
+          "(k-1) 360/N deg (mean longitudes equal at the start), constant repulsive thrusters eps = 1e-6 g "
+          "(R12 = eps Delta) unless stated. Units: R_E = 6378.137 km, 1 tu = 806.811 s, 1 day = 107.088 tu. "
+          "Wall times are in timings.json (they vary from run to run; this file does not)."));
 
   b.push_back(text_block(Block::heading, "The paper's numbers against this tool's"));
   Block t = table_block({"quantity", "paper", "this tool", "difference", "tolerance", "within", "why this tolerance",
-                             "integrator, tolerance, model, span"});
+                         "integrator, tolerance, model, span"});
   int failed = 0;
   for (const Comparison& c : in.comparisons) {
     if (!c.pass) ++failed;
@@ -88,13 +90,14 @@ std::vector<Block> blocks(const ReportInput& in) {
                       c.pass ? "yes" : "NO", c.tolerance_reason, c.basis});
   }
   b.push_back(t);
-  b.push_back(text_block(Block::paragraph, failed == 0 ? "Every number is within its tolerance."
-                                             : fmt("%.0f number(s) outside their tolerance (marked NO).", failed)));
+  b.push_back(text_block(Block::paragraph, failed == 0
+                                               ? "Every number is within its tolerance."
+                                               : fmt("%.0f number(s) outside their tolerance (marked NO).", failed)));
 
   b.push_back(text_block(Block::heading, "Inclinations (36x36 + Sun + Moon, two thrusters)"));
-  Block inc = table_block({"i (deg)", "status", "theta period (tu)", "analytic (tu)", "difference", "theta amplitude (rad)",
-                               "max abs theta (rad)", "etilde mean", "etilde (max-min)/mean", "separation min..max (km)",
-                               "integrator, tolerance, model, span"});
+  Block inc = table_block({"i (deg)", "status", "theta period (tu)", "analytic (tu)", "difference",
+                           "theta amplitude (rad)", "max abs theta (rad)", "etilde mean", "etilde (max-min)/mean",
+                           "separation min..max (km)", "integrator, tolerance, model, span"});
   for (const InclinationRow& r : in.inclinations)
     inc.rows.push_back({fmt("%.0f", r.i_deg), r.status, fmt("%.2f", r.period_tu), fmt("%.2f", r.period_analytic_tu),
                         fmt("%+.2f %%", 100.0 * r.period_difference), fmt("%.5f", r.amplitude_rad),
@@ -103,16 +106,18 @@ std::vector<Block> blocks(const ReportInput& in) {
   b.push_back(inc);
 
   b.push_back(text_block(Block::heading, "Experiments: cost"));
-  Block cost = table_block({"experiment", "what", "integrator", "tolerance", "span (tu)", "status",
-                                "force evaluations", "steps", "relative-orbit curves"});
+  Block cost = table_block({"experiment", "what", "integrator", "tolerance", "span (tu)", "status", "force evaluations",
+                            "steps", "relative-orbit curves"});
   for (const ExperimentResult& r : in.results)
-    cost.rows.push_back({r.spec.id, r.spec.title, r.integrator, fmt("%.0e", r.spec.tolerance), fmt("%.0f", r.spec.duration_tu),
-                         r.status, fmt("%.0f", static_cast<double>(r.force_evaluations)),
+    cost.rows.push_back({r.spec.id, r.spec.title, r.integrator, fmt("%.0e", r.spec.tolerance),
+                         fmt("%.0f", r.spec.duration_tu), r.status,
+                         fmt("%.0f", static_cast<double>(r.force_evaluations)),
                          fmt("%.0f", static_cast<double>(r.steps)), fmt("%.0f", static_cast<double>(r.curves.size()))});
   b.push_back(cost);
-  b.push_back(text_block(Block::paragraph,
-               "One force evaluation is the accelerations of all satellites of a run at one instant. Run times (wall "
-               "seconds per experiment and in total) are in timings.json."));
+  b.push_back(
+      text_block(Block::paragraph,
+                 "One force evaluation is the accelerations of all satellites of a run at one instant. Run times (wall "
+                 "seconds per experiment and in total) are in timings.json."));
 
   b.push_back(text_block(Block::heading, "Figures"));
   for (const Figure& f : in.figures) b.push_back(figure_block(f.caption, f.name));
@@ -234,9 +239,9 @@ std::string report_html(const ReportInput& in) {
         out += "</table>\n";
         break;
       case Block::figure:
-        out += "<figure id=\"" + b.figure_name + "\">\n<img alt=\"" + b.figure_name + "\" src=\"data:image/png;base64," +
-               base64(read_file(in.figures_dir / (b.figure_name + ".png"))) + "\">\n<figcaption>" + html_escape(b.text) +
-               "</figcaption>\n</figure>\n";
+        out += "<figure id=\"" + b.figure_name + "\">\n<img alt=\"" + b.figure_name +
+               "\" src=\"data:image/png;base64," + base64(read_file(in.figures_dir / (b.figure_name + ".png"))) +
+               "\">\n<figcaption>" + html_escape(b.text) + "</figcaption>\n</figure>\n";
         break;
     }
   }
@@ -245,7 +250,10 @@ std::string report_html(const ReportInput& in) {
 
 std::string timings_json(const ReportInput& in, double total_wall_seconds, int jobs) {
   JsonWriter w;
-  w.begin_object().value("quick", in.quick).value("jobs", static_cast<long long>(jobs)).value("wall_seconds", total_wall_seconds);
+  w.begin_object()
+      .value("quick", in.quick)
+      .value("jobs", static_cast<long long>(jobs))
+      .value("wall_seconds", total_wall_seconds);
   w.begin_array("experiments");
   for (const ExperimentResult& r : in.results)
     w.begin_object()

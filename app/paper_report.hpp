@@ -17,7 +17,7 @@ struct ReportInput {
   std::vector<ExperimentResult> results;
   std::vector<Comparison> comparisons;
   std::vector<InclinationRow> inclinations;
-  std::vector<Figure> figures;  // already rendered into figures_dir
+  std::vector<Figure> figures;        // already rendered into figures_dir
   std::filesystem::path figures_dir;  // DIR/figures
 };
 

@@ -41,13 +41,15 @@ void check_output_folder(const PaperOptions& o) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (o.resume) {
-    if (!fs::is_directory(o.out_dir, ec)) throw PaperInputError(o.out_dir.string() + " is not a folder: nothing to resume");
+    if (!fs::is_directory(o.out_dir, ec))
+      throw PaperInputError(o.out_dir.string() + " is not a folder: nothing to resume");
     return;
   }
   if (fs::exists(o.out_dir, ec)) {
     if (!fs::is_directory(o.out_dir, ec)) throw PaperInputError(o.out_dir.string() + " exists and is not a folder");
     if (!o.force && fs::exists(checkpoint_folder(o.out_dir) / "paper.ffck", ec))
-      throw PaperInputError(o.out_dir.string() + " holds an interrupted run (continue with: formflight paper --resume " +
+      throw PaperInputError(o.out_dir.string() +
+                            " holds an interrupted run (continue with: formflight paper --resume " +
                             o.out_dir.string() + ", or start again with --force)");
     if (!o.force && !fs::is_empty(o.out_dir, ec))
       throw PaperInputError(o.out_dir.string() + " is not empty (use --force to replace its report)");
@@ -84,15 +86,18 @@ bool run_all(const std::vector<ExperimentSpec>& specs, int jobs, ProgressLog& lo
         break;
       }
       try {
-        log.line("start " + spec.id + " (" + spec.title + ", " + std::to_string(static_cast<long long>(spec.duration_tu)) +
-                 " tu)");
-        results[k] = run_experiment(spec, [&](double fraction) {
-          const int tenth = static_cast<int>(fraction * 10.0);
-          if (tenth >= reported + 2 && tenth < 10) {
-            reported = tenth;
-            log.line(spec.id + " " + std::to_string(10 * tenth) + " %");
-          }
-        }, stop);
+        log.line("start " + spec.id + " (" + spec.title + ", " +
+                 std::to_string(static_cast<long long>(spec.duration_tu)) + " tu)");
+        results[k] = run_experiment(
+            spec,
+            [&](double fraction) {
+              const int tenth = static_cast<int>(fraction * 10.0);
+              if (tenth >= reported + 2 && tenth < 10) {
+                reported = tenth;
+                log.line(spec.id + " " + std::to_string(10 * tenth) + " %");
+              }
+            },
+            stop);
         if (results[k].status == "interrupted") {
           interrupted = true;
           break;
@@ -134,7 +139,8 @@ PaperOutcome run_paper(const PaperOptions& options) {
   if (options.resume) {
     quick = read_run_checkpoint(options.out_dir);
     if (options.quick && !quick)
-      throw PaperInputError("--quick given, but " + options.out_dir.string() + " holds a full run: resume it without --quick");
+      throw PaperInputError("--quick given, but " + options.out_dir.string() +
+                            " holds a full run: resume it without --quick");
   }
   const std::vector<ExperimentSpec> specs = paper_experiments(quick);
   CheckpointPlan plan;
@@ -160,8 +166,8 @@ PaperOutcome run_paper(const PaperOptions& options) {
   }
   int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
   jobs = std::max(1, std::min(jobs, static_cast<int>(specs.size())));
-  log.line(std::string(quick ? "quick run: " : "full run: ") + std::to_string(specs.size()) +
-           " experiments on " + std::to_string(jobs) + " thread(s)");
+  log.line(std::string(quick ? "quick run: " : "full run: ") + std::to_string(specs.size()) + " experiments on " +
+           std::to_string(jobs) + " thread(s)");
 
   PaperOutcome outcome;
   outcome.jobs = jobs;
@@ -169,9 +175,10 @@ PaperOutcome run_paper(const PaperOptions& options) {
   report.quick = quick;
   if (!run_all(specs, jobs, log, plan, results)) {
     // Kept and newly finished experiments alike hold their spec; unstarted ones an empty id.
-    const auto finished = static_cast<std::size_t>(std::count_if(results.begin(), results.end(), [](const ExperimentResult& r) {
-      return !r.spec.id.empty() && r.status != "interrupted";
-    }));
+    const auto finished =
+        static_cast<std::size_t>(std::count_if(results.begin(), results.end(), [](const ExperimentResult& r) {
+          return !r.spec.id.empty() && r.status != "interrupted";
+        }));
     throw PaperInterrupted(InterruptGuard::interrupt_signal(), finished, specs.size());
   }
   report.results = std::move(results);

@@ -18,24 +18,28 @@ std::string format_duration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
   const long s = std::lround(seconds);
   char text[32];
-  if (s >= 3600)
-    std::snprintf(text, sizeof text, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
-  else
-    std::snprintf(text, sizeof text, "%ld:%02ld", s / 60, s % 60);
+  if (s >= 3600) std::snprintf(text, sizeof text, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  else std::snprintf(text, sizeof text, "%ld:%02ld", s / 60, s % 60);
   return text;
 }
 
 Progress::Progress(std::string label, double total, std::string unit, bool quiet)
-    : label_(std::move(label)), unit_(std::move(unit)), total_(total), quiet_(quiet),
-      terminal_(::isatty(STDERR_FILENO) == 1), start_(std::chrono::steady_clock::now()), last_print_(start_) {
+    : label_(std::move(label)),
+      unit_(std::move(unit)),
+      total_(total),
+      quiet_(quiet),
+      terminal_(::isatty(STDERR_FILENO) == 1),
+      start_(std::chrono::steady_clock::now()),
+      last_print_(start_) {
   if (!quiet_) print(0.0, false);  // the first line comes at once
 }
 
 void Progress::update(double done) {
   if (quiet_) return;
   const auto now = std::chrono::steady_clock::now();
-  if (now - last_print_ < (terminal_ ? std::chrono::duration_cast<std::chrono::steady_clock::duration>(kTerminalInterval)
-                                     : std::chrono::duration_cast<std::chrono::steady_clock::duration>(kPlainInterval)))
+  if (now - last_print_ < (terminal_
+                               ? std::chrono::duration_cast<std::chrono::steady_clock::duration>(kTerminalInterval)
+                               : std::chrono::duration_cast<std::chrono::steady_clock::duration>(kPlainInterval)))
     return;
   last_print_ = now;
   print(done, false);
@@ -61,7 +65,8 @@ void Progress::print(double done, bool final_line) {
     if (final_line) std::fputc('\n', stderr);
   } else {
     std::fprintf(stderr, "%s: %5.1f%%  %.6g/%.6g %s  elapsed %s  ETA %s\n", label_.c_str(), 100.0 * fraction, done,
-                 total_, unit_.c_str(), format_duration(elapsed).c_str(), final_line ? "0:00" : format_duration(eta).c_str());
+                 total_, unit_.c_str(), format_duration(elapsed).c_str(),
+                 final_line ? "0:00" : format_duration(eta).c_str());
   }
   std::fflush(stderr);
 }

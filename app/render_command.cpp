@@ -42,18 +42,18 @@ struct RenderOptions {
   std::string scenario_path, out, frames_dir, timeseries, size = "1280x720", gl = "automatic";
   std::string layout = "inset", hill_centre = "satellite1", camera = "formation", preset = "veryfast";
   int fps = 30, crf = 18;
-  long long frames = 0;     // 0: from --duration
-  double duration_s = 10.0; // video length when --frames is not given
+  long long frames = 0;                         // 0: from --duration
+  double duration_s = 10.0;                     // video length when --frames is not given
   double time_per_frame_tu = 0.0, speed = 0.0;  // 0: the scenario's duration spread over the frames
   bool quiet = false, force = false, stats = false, sequential = false, no_overlay = false;
-  std::string resume;             // --resume DIR
-  double checkpoint_every_s = 10; // wall seconds between checkpoints (PNG output); 0: every frame
+  std::string resume;              // --resume DIR
+  double checkpoint_every_s = 10;  // wall seconds between checkpoints (PNG output); 0: every frame
 };
 
 // The options a checkpoint keeps, as resolved (frames and time per frame as numbers, so that a
 // resume computes the same frame times bit for bit).
 RenderCheckpointOptions checkpoint_options(const RenderOptions& o, long long frames, double time_per_frame_tu) {
-  return {o.scenario_path, o.size,   o.fps, frames,        time_per_frame_tu, o.layout,
+  return {o.scenario_path, o.size,   o.fps, frames,       time_per_frame_tu, o.layout,
           o.hill_centre,   o.camera, o.gl,  o.no_overlay, o.frames_dir,      o.timeseries};
 }
 
@@ -100,9 +100,11 @@ std::string short_number(double x) {
 
 void check_render_limits(const RenderOptions& o, const render::RenderSettings& settings) {
   if (o.frames <= 0 && !(o.duration_s > 0.0 && o.duration_s <= 1e7 / o.fps))
-    throw std::invalid_argument("--duration must be positive and give at most 1e7 frames, got " + short_number(o.duration_s));
+    throw std::invalid_argument("--duration must be positive and give at most 1e7 frames, got " +
+                                short_number(o.duration_s));
   if (o.time_per_frame_tu != 0.0 && !(o.time_per_frame_tu > 0.0 && std::isfinite(o.time_per_frame_tu)))
-    throw std::invalid_argument("--time-per-frame must be a positive number of tu, got " + short_number(o.time_per_frame_tu));
+    throw std::invalid_argument("--time-per-frame must be a positive number of tu, got " +
+                                short_number(o.time_per_frame_tu));
   if (o.speed != 0.0 && !(o.speed > 0.0 && std::isfinite(o.speed)))
     throw std::invalid_argument("--speed must be a positive number, got " + short_number(o.speed));
   const long long pixels = static_cast<long long>(settings.width_px) * settings.height_px;
@@ -124,8 +126,8 @@ int render_animation(const RenderOptions& given) {
       if (!o.out.empty() && o.out != o.resume) throw std::invalid_argument("--out and --resume name different folders");
       resumed = read_render_checkpoint(o.resume, checkpoint_hash);
       if (!o.scenario_path.empty() && o.scenario_path != resumed.options.scenario_path)
-        throw std::invalid_argument("the checkpoint in " + o.resume + " is of " + resumed.options.scenario_path + ", not " +
-                                    o.scenario_path);
+        throw std::invalid_argument("the checkpoint in " + o.resume + " is of " + resumed.options.scenario_path +
+                                    ", not " + o.scenario_path);
       o.out = o.resume;
       adopt_checkpoint_options(o, resumed.options);
     } else {
@@ -150,9 +152,9 @@ int render_animation(const RenderOptions& given) {
     check_render_limits(o, settings);
     frames = o.frames > 0 ? o.frames : std::llround(o.duration_s * o.fps);
     if (frames < 1 || frames > 10'000'000) throw std::invalid_argument("the video needs 1 to 1e7 frames");
-    time_per_frame = o.time_per_frame_tu > 0  ? o.time_per_frame_tu
-                     : o.speed > 0            ? o.speed / o.fps / units::time_unit_s
-                                              : scenario.run.duration_tu / static_cast<double>(frames);
+    time_per_frame = o.time_per_frame_tu > 0 ? o.time_per_frame_tu
+                     : o.speed > 0           ? o.speed / o.fps / units::time_unit_s
+                                             : scenario.run.duration_tu / static_cast<double>(frames);
     if (!(time_per_frame > 0.0) || !std::isfinite(time_per_frame)) throw std::invalid_argument("bad time per frame");
     if (!(static_cast<double>(frames) * time_per_frame <= kLongestRenderTu))
       throw std::invalid_argument("the frames span " + short_number(static_cast<double>(frames) * time_per_frame) +
@@ -172,17 +174,21 @@ int render_animation(const RenderOptions& given) {
   const bool checkpointed = !is_video_path(out);
   std::error_code ignored;
   if (!o.force && !resuming && checkpointed && std::filesystem::exists(frames_checkpoint_path(out), ignored)) {
-    std::fprintf(stderr, "%s: holds an interrupted render (continue with: formflight render --resume %s, or start again with --force)\n",
-                 out.c_str(), out.c_str());
+    std::fprintf(
+        stderr,
+        "%s: holds an interrupted render (continue with: formflight render --resume %s, or start again with --force)\n",
+        out.c_str(), out.c_str());
     return kExitBadInput;
   }
   // A resume continues its own outputs (the frames on disk; --timeseries is written whole at the end).
-  if (!o.force && !resuming && std::filesystem::exists(out) && (is_video_path(out) || !std::filesystem::is_empty(out))) {
+  if (!o.force && !resuming && std::filesystem::exists(out) &&
+      (is_video_path(out) || !std::filesystem::is_empty(out))) {
     std::fprintf(stderr, "%s: output exists (use --force to overwrite)\n", out.c_str());
     return kExitBadInput;
   }
   // The other outputs obey the same rule.
-  if (!o.force && !resuming && !o.frames_dir.empty() && std::filesystem::exists(o.frames_dir) && !std::filesystem::is_empty(o.frames_dir, ignored)) {
+  if (!o.force && !resuming && !o.frames_dir.empty() && std::filesystem::exists(o.frames_dir) &&
+      !std::filesystem::is_empty(o.frames_dir, ignored)) {
     std::fprintf(stderr, "%s: output exists (use --force to overwrite)\n", o.frames_dir.c_str());
     return kExitBadInput;
   }
@@ -218,7 +224,8 @@ int render_animation(const RenderOptions& given) {
     if (!o.no_overlay) {
       const double time_scale = time_per_frame * units::time_unit_s * o.fps;  // simulated s per video s
       overlay = std::make_unique<render::Overlay>(
-          *context, render::OverlaySettings{settings.width_px, settings.height_px, static_cast<double>(o.fps), time_scale},
+          *context,
+          render::OverlaySettings{settings.width_px, settings.height_px, static_cast<double>(o.fps), time_scale},
           render::default_render_assets());
       for (const auto& w : overlay->warnings()) std::fprintf(stderr, "formflight render: %s\n", w.c_str());
     }
@@ -233,13 +240,13 @@ int render_animation(const RenderOptions& given) {
       sinks.push_back(std::move(writer));
     } else {
       std::filesystem::create_directories(out);
-      sinks.push_back(
-          std::make_unique<PngSequenceWriter>(out, settings.width_px, settings.height_px, "frame_%06d.png", resume_from));
+      sinks.push_back(std::make_unique<PngSequenceWriter>(out, settings.width_px, settings.height_px, "frame_%06d.png",
+                                                          resume_from));
     }
     if (!o.frames_dir.empty()) {
       std::filesystem::create_directories(o.frames_dir);
-      sinks.push_back(
-          std::make_unique<PngSequenceWriter>(o.frames_dir, settings.width_px, settings.height_px, "frame_%06d.png", resume_from));
+      sinks.push_back(std::make_unique<PngSequenceWriter>(o.frames_dir, settings.width_px, settings.height_px,
+                                                          "frame_%06d.png", resume_from));
     }
     // Checkpoints are taken on the frame-writing side, right after a frame is on disk.
     FrameCheckpointer checkpointer(o.checkpoint_every_s, resume_from, [&](const FramesOnDisk& on_disk) {
@@ -297,11 +304,13 @@ int render_animation(const RenderOptions& given) {
     std::fprintf(stderr, "%s\n", interrupted_line("render", e, out).c_str());
     return 128 + e.signal;
   } catch (const FramesDiverged& e) {
-    std::fprintf(stderr, "formflight render: %s: render diverged (another build or machine?); start again with --force\n",
+    std::fprintf(stderr,
+                 "formflight render: %s: render diverged (another build or machine?); start again with --force\n",
                  e.what());
     return kExitFailure;
   } catch (const IoError& e) {
-    std::fprintf(stderr, "%s\n", failure_line("render", e.what(), checkpointed ? out : std::filesystem::path()).c_str());
+    std::fprintf(stderr, "%s\n",
+                 failure_line("render", e.what(), checkpointed ? out : std::filesystem::path()).c_str());
     return kExitFailure;
   } catch (const std::invalid_argument& e) {
     // An option the GL context or the encoder refuses (size above the GL limit, crf, preset).
@@ -320,28 +329,40 @@ void add_render_command(CLI::App& root, int& exit_code) {
   CLI::App* cmd = root.add_subcommand("render", "draw a scenario off screen into an MP4 or a PNG sequence");
   cmd->add_option("scenario", o->scenario_path, "scenario file (TOML; with --resume: the checkpoint's)");
   cmd->add_option("--out", o->out, "FILE.mp4 (H.264) or a folder for PNG frames");
-  cmd->add_option("--resume", o->resume, "continue the interrupted render into the PNG folder DIR (its checkpoint's options)");
+  cmd->add_option("--resume", o->resume,
+                  "continue the interrupted render into the PNG folder DIR (its checkpoint's options)");
   cmd->add_option("--checkpoint-every", o->checkpoint_every_s,
                   "PNG output: seconds of wall time between checkpoints (0: after every frame)")
       ->capture_default_str();
   cmd->add_option("--frames-dir", o->frames_dir, "also write PNG frames into this folder");
-  cmd->add_option("--timeseries", o->timeseries, "also write the diagnostics at the frame times (timeseries.csv format)");
+  cmd->add_option("--timeseries", o->timeseries,
+                  "also write the diagnostics at the frame times (timeseries.csv format)");
   cmd->add_option("--size", o->size, "WIDTHxHEIGHT (even sides)")->capture_default_str();
   cmd->add_option("--fps", o->fps, "frames per second")->capture_default_str();
   cmd->add_option("--frames", o->frames, "number of frames (default: --duration x --fps)")->check(CLI::PositiveNumber);
   cmd->add_option("--duration", o->duration_s, "video length in seconds")->capture_default_str();
-  cmd->add_option("--time-per-frame", o->time_per_frame_tu, "simulated time per frame (tu); default: the scenario's duration over the frames");
+  cmd->add_option("--time-per-frame", o->time_per_frame_tu,
+                  "simulated time per frame (tu); default: the scenario's duration over the frames");
   cmd->add_option("--speed", o->speed, "simulated seconds per video second (instead of --time-per-frame)");
   cmd->add_option("--crf", o->crf, "H.264 quality, 0..51")->capture_default_str();
   cmd->add_option("--preset", o->preset, "x264 preset")->capture_default_str();
-  cmd->add_option("--gl", o->gl, "osmesa | egl | automatic")->capture_default_str()->check(CLI::IsMember({"osmesa", "egl", "automatic"}));
-  cmd->add_option("--layout", o->layout, "Hill panel: inset | split")->capture_default_str()->check(CLI::IsMember({"inset", "split"}));
-  cmd->add_option("--hill-centre", o->hill_centre, "satellite1 | barycentre")->capture_default_str()->check(CLI::IsMember({"satellite1", "barycentre"}));
-  cmd->add_option("--camera", o->camera, "formation | earth")->capture_default_str()->check(CLI::IsMember({"formation", "earth"}));
+  cmd->add_option("--gl", o->gl, "osmesa | egl | automatic")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"osmesa", "egl", "automatic"}));
+  cmd->add_option("--layout", o->layout, "Hill panel: inset | split")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"inset", "split"}));
+  cmd->add_option("--hill-centre", o->hill_centre, "satellite1 | barycentre")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"satellite1", "barycentre"}));
+  cmd->add_option("--camera", o->camera, "formation | earth")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"formation", "earth"}));
   cmd->add_flag("--no-overlay", o->no_overlay, "frames without the status and parameter panels");
   cmd->add_flag("--quiet", o->quiet, "no progress output");
   cmd->add_flag("--stats", o->stats, "print the frame rate and the time per frame of each stage");
-  cmd->add_flag("--sequential", o->sequential, "draw and encode one frame after the other on one thread (the reference; slower)");
+  cmd->add_flag("--sequential", o->sequential,
+                "draw and encode one frame after the other on one thread (the reference; slower)");
   cmd->add_flag("--force", o->force, "overwrite existing outputs");
   cmd->callback([o, &exit_code] { exit_code = render_animation(*o); });
 }

@@ -37,7 +37,9 @@ double thread_cpu_s() {
 double process_cpu_s() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
-  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  const auto seconds = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
   return seconds(u.ru_utime) + seconds(u.ru_stime);
 }
 
@@ -56,14 +58,13 @@ class StageTimer {
 
 }  // namespace
 
-void use_render_thread_defaults() {
-  setenv("LP_NUM_THREADS", std::to_string(kLlvmpipeThreads).c_str(), 0);
-}
+void use_render_thread_defaults() { setenv("LP_NUM_THREADS", std::to_string(kLlvmpipeThreads).c_str(), 0); }
 
 long long trail_snapshots_per_frame(const FormationState& initial, double time_per_frame_tu) {
   constexpr double kTrailSamplesPerRevolution = 64.0;
   const double revolution_tu = units::two_pi * std::pow(diagnose(initial).satellites[0].a, 1.5);
-  return std::max(1LL, static_cast<long long>(std::ceil(time_per_frame_tu / (revolution_tu / kTrailSamplesPerRevolution))));
+  return std::max(1LL,
+                  static_cast<long long>(std::ceil(time_per_frame_tu / (revolution_tu / kTrailSamplesPerRevolution))));
 }
 
 std::string format_stats(const PipelineStats& s) {
@@ -84,7 +85,8 @@ std::string format_stats(const PipelineStats& s) {
 RenderPipeline::RenderPipeline(SnapshotProducer& producer, render::FrameRenderer& renderer, FrameSink& sink,
                                PipelineOptions options)
     : producer_(producer), renderer_(renderer), sink_(sink), options_(options) {
-  if (options_.snapshots_per_frame < 1) throw std::invalid_argument("render pipeline: snapshots_per_frame must be >= 1");
+  if (options_.snapshots_per_frame < 1)
+    throw std::invalid_argument("render pipeline: snapshots_per_frame must be >= 1");
   if (options_.frame_buffers < 1) throw std::invalid_argument("render pipeline: frame_buffers must be >= 1");
   if (sink.width_px() != renderer.width() || sink.height_px() != renderer.height()) {
     throw std::invalid_argument("render pipeline: the output is " + std::to_string(sink.width_px()) + "x" +

@@ -97,8 +97,7 @@ class RenderPipeline {
 
   // The producer, renderer and sink must outlive the pipeline; sink.width_px() and height_px()
   // must equal the renderer's (else std::invalid_argument).
-  RenderPipeline(SnapshotProducer& producer, render::FrameRenderer& renderer, FrameSink& sink,
-                 PipelineOptions options);
+  RenderPipeline(SnapshotProducer& producer, render::FrameRenderer& renderer, FrameSink& sink, PipelineOptions options);
   RenderPipeline(const RenderPipeline&) = delete;
   RenderPipeline& operator=(const RenderPipeline&) = delete;
 

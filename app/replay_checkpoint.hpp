@@ -21,8 +21,8 @@
 namespace ff {
 
 struct ReplayCheckpointOptions {
-  std::string file;  // the replay file as given
-  std::string size;  // --size as given ("" = the header's)
+  std::string file;      // the replay file as given
+  std::string size;      // --size as given ("" = the header's)
   long long frames = 0;  // --frames (0 = the header's)
   std::string frames_dir, record, gl;
 };

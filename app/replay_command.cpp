@@ -8,9 +8,9 @@
 #include <string>
 
 #include "app/atomic_file.hpp"
-#include "app/commands.hpp"
 #include "app/checkpoint_file.hpp"
 #include "app/checkpoint_signals.hpp"
+#include "app/commands.hpp"
 #include "app/frame_size.hpp"
 #include "app/replay_checkpoint.hpp"
 #include "app/replay_parser.hpp"
@@ -45,7 +45,8 @@ int replay(const ReplayCommandOptions& given) {
       if (!o.out.empty() && o.out != o.resume) throw std::invalid_argument("--out and --resume name different folders");
       resumed = read_replay_checkpoint(o.resume, checkpoint_hash);
       if (!o.file.empty() && o.file != resumed.options.file)
-        throw std::invalid_argument("the checkpoint in " + o.resume + " is of " + resumed.options.file + ", not " + o.file);
+        throw std::invalid_argument("the checkpoint in " + o.resume + " is of " + resumed.options.file + ", not " +
+                                    o.file);
       // The output is the checkpoint's: the options that shape it come from there.
       o.out = o.resume;
       o.file = resumed.options.file;
@@ -78,8 +79,7 @@ int replay(const ReplayCommandOptions& given) {
     if (resuming)
       require_same_inputs({"replay", checkpoint_hash, o.file, ""}, replay_input_hash(timeline),
                           frames_checkpoint_path(o.resume));
-    else
-      check_replay_outputs(timeline, run);
+    else check_replay_outputs(timeline, run);
   } catch (const SourceError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
@@ -144,10 +144,12 @@ int replay(const ReplayCommandOptions& given) {
 
 void add_replay_command(CLI::App& root, int& exit_code) {
   auto o = std::make_shared<ReplayCommandOptions>();
-  CLI::App* cmd = root.add_subcommand("replay", "play a replay file headless into PNG frames or an MP4 (docs/REPLAY.md)");
+  CLI::App* cmd =
+      root.add_subcommand("replay", "play a replay file headless into PNG frames or an MP4 (docs/REPLAY.md)");
   cmd->add_option("replay", o->file, "replay file (with --resume: the checkpoint's)");
   cmd->add_option("--out", o->out, "a folder (PNG frames and snapshots) or FILE.mp4 (snapshots beside it)");
-  cmd->add_option("--resume", o->resume, "continue the interrupted replay into the PNG folder DIR (its checkpoint's options)");
+  cmd->add_option("--resume", o->resume,
+                  "continue the interrupted replay into the PNG folder DIR (its checkpoint's options)");
   cmd->add_option("--checkpoint-every", o->checkpoint_every_s,
                   "PNG output: seconds of wall time between checkpoints (0: after every frame)")
       ->capture_default_str();
@@ -155,8 +157,11 @@ void add_replay_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--record", o->record, "write the normalized timeline of what was applied (a replay file)");
   cmd->add_flag("--hash", o->hash, "print the simulation and image hash of every frame on stdout");
   cmd->add_option("--size", o->size, "WIDTHxHEIGHT instead of the header's size");
-  cmd->add_option("--frames", o->frames, "render only the first N frames (the whole replay is still checked)")->check(CLI::PositiveNumber);
-  cmd->add_option("--gl", o->run.gl, "osmesa | egl | automatic")->capture_default_str()->check(CLI::IsMember({"osmesa", "egl", "automatic"}));
+  cmd->add_option("--frames", o->frames, "render only the first N frames (the whole replay is still checked)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--gl", o->run.gl, "osmesa | egl | automatic")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"osmesa", "egl", "automatic"}));
   cmd->add_option("--crf", o->run.crf, "H.264 quality, 0..51")->capture_default_str();
   cmd->add_option("--preset", o->run.preset, "x264 preset")->capture_default_str();
   cmd->add_flag("--sequential", o->run.sequential, "draw and encode on one thread (the reference loop)");

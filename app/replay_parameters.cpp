@@ -14,19 +14,24 @@ struct Named {
 };
 
 constexpr Named kNamed[] = {
-    {"thrust.epsilon", ReplayParameterKind::thrust_epsilon}, {"thrust.power", ReplayParameterKind::thrust_power},
-    {"gravity", ReplayParameterKind::gravity},               {"time-scale", ReplayParameterKind::time_scale},
-    {"camera.target", ReplayParameterKind::camera_target},   {"camera.azimuth", ReplayParameterKind::camera_azimuth},
-    {"camera.elevation", ReplayParameterKind::camera_elevation}, {"camera.zoom", ReplayParameterKind::camera_zoom},
-    {"layout", ReplayParameterKind::layout},                 {"hill.centre", ReplayParameterKind::hill_centre},
+    {"thrust.epsilon", ReplayParameterKind::thrust_epsilon},
+    {"thrust.power", ReplayParameterKind::thrust_power},
+    {"gravity", ReplayParameterKind::gravity},
+    {"time-scale", ReplayParameterKind::time_scale},
+    {"camera.target", ReplayParameterKind::camera_target},
+    {"camera.azimuth", ReplayParameterKind::camera_azimuth},
+    {"camera.elevation", ReplayParameterKind::camera_elevation},
+    {"camera.zoom", ReplayParameterKind::camera_zoom},
+    {"layout", ReplayParameterKind::layout},
+    {"hill.centre", ReplayParameterKind::hill_centre},
 };
 
 }  // namespace
 
 const std::vector<std::string>& replay_parameter_names() {
   static const std::vector<std::string> names = {
-      "thrust.epsilon", "thrust.power", "thruster.K", "gravity", "time-scale", "camera.target",
-      "camera.azimuth", "camera.elevation", "camera.zoom", "layout", "hill.centre"};
+      "thrust.epsilon", "thrust.power",     "thruster.K",  "gravity", "time-scale", "camera.target",
+      "camera.azimuth", "camera.elevation", "camera.zoom", "layout",  "hill.centre"};
   return names;
 }
 
@@ -51,10 +56,8 @@ bool is_numeric(ReplayParameterKind kind) {
     case ReplayParameterKind::time_scale:
     case ReplayParameterKind::camera_azimuth:
     case ReplayParameterKind::camera_elevation:
-    case ReplayParameterKind::camera_zoom:
-      return true;
-    default:
-      return false;
+    case ReplayParameterKind::camera_zoom: return true;
+    default: return false;
   }
 }
 
@@ -62,18 +65,12 @@ const std::vector<std::string>& replay_parameter_words(ReplayParameterKind kind)
   static const std::vector<std::string> none, on_off{"on", "off"}, gravity{"point", "j2", "harmonics"},
       target{"formation", "earth"}, layout{"inset", "split"}, centre{"satellite1", "barycentre"};
   switch (kind) {
-    case ReplayParameterKind::thruster:
-      return on_off;
-    case ReplayParameterKind::gravity:
-      return gravity;
-    case ReplayParameterKind::camera_target:
-      return target;
-    case ReplayParameterKind::layout:
-      return layout;
-    case ReplayParameterKind::hill_centre:
-      return centre;
-    default:
-      return none;
+    case ReplayParameterKind::thruster: return on_off;
+    case ReplayParameterKind::gravity: return gravity;
+    case ReplayParameterKind::camera_target: return target;
+    case ReplayParameterKind::layout: return layout;
+    case ReplayParameterKind::hill_centre: return centre;
+    default: return none;
   }
 }
 
@@ -107,8 +104,7 @@ std::optional<double> parse_replay_number(ReplayParameterKind kind, std::string_
         return std::nullopt;
       }
       break;
-    default:
-      break;
+    default: break;
   }
   return x;
 }

@@ -9,17 +9,17 @@
 namespace ff {
 
 enum class ReplayParameterKind {
-  thrust_epsilon,   // c of the single-term law c Delta^n (GM_E / R_E^2 per R_E^n), finite
-  thrust_power,     // n of that law, finite and != 0
-  thruster,         // thruster.K (1-based satellite K): on | off
-  gravity,          // point | j2 | harmonics
-  time_scale,       // simulated seconds per video second, > 0
-  camera_target,    // formation | earth
-  camera_azimuth,   // degrees ("30deg" or "30"), finite
-  camera_elevation, // degrees, [-89, 89]
-  camera_zoom,      // > 0
-  layout,           // inset | split
-  hill_centre,      // satellite1 | barycentre
+  thrust_epsilon,    // c of the single-term law c Delta^n (GM_E / R_E^2 per R_E^n), finite
+  thrust_power,      // n of that law, finite and != 0
+  thruster,          // thruster.K (1-based satellite K): on | off
+  gravity,           // point | j2 | harmonics
+  time_scale,        // simulated seconds per video second, > 0
+  camera_target,     // formation | earth
+  camera_azimuth,    // degrees ("30deg" or "30"), finite
+  camera_elevation,  // degrees, [-89, 89]
+  camera_zoom,       // > 0
+  layout,            // inset | split
+  hill_centre,       // satellite1 | barycentre
 };
 
 struct ReplayParameter {

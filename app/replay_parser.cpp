@@ -31,8 +31,9 @@ std::string join(const std::vector<std::string>& words) {
 
 const std::vector<std::string>& statement_names() {
   static const std::vector<std::string> names = {
-      "scenario", "size", "fps", "overlay", "time-per-frame", "speed", "frames", "duration", "include", "@frame", "@t",
-      "set", "ramp", "pause", "resume", "snapshot", "chapter", "mouse", "wheel", "key", "text", "click", "drag", "applied"};
+      "scenario", "size",   "fps",   "overlay", "time-per-frame", "speed", "frames", "duration",
+      "include",  "@frame", "@t",    "set",     "ramp",           "pause", "resume", "snapshot",
+      "chapter",  "mouse",  "wheel", "key",     "text",           "click", "drag",   "applied"};
   return names;
 }
 
@@ -59,7 +60,8 @@ class Parser {
     }
   }
 
-  void include(const fs::path& file, const std::string& name, std::vector<fs::path>& stack, const ReplayPosition* from) {
+  void include(const fs::path& file, const std::string& name, std::vector<fs::path>& stack,
+               const ReplayPosition* from) {
     std::error_code ec;
     const fs::path canonical = fs::weakly_canonical(file, ec);
     for (const fs::path& open : stack)
@@ -97,7 +99,8 @@ class Parser {
             t.text += line[i + 1];
             i += 2;
           } else if (line[i] == '\\') {
-            throw ReplayError(file, line_number, static_cast<int>(i) + 1, "unknown escape in a string (use \\\" or \\\\)");
+            throw ReplayError(file, line_number, static_cast<int>(i) + 1,
+                              "unknown escape in a string (use \\\" or \\\\)");
           } else if (line[i] == '"') {
             closed = true;
             ++i;
@@ -108,7 +111,8 @@ class Parser {
         }
         if (!closed) throw ReplayError(file, line_number, t.column, "unterminated string");
       } else {
-        while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '#' && line[i] != '"') t.text += line[i++];
+        while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '#' && line[i] != '"')
+          t.text += line[i++];
       }
       out.push_back(std::move(t));
     }
@@ -143,7 +147,8 @@ class Parser {
     long long x = 0;
     const std::string s = word(t);
     const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), x);
-    if (s.empty() || error != std::errc() || end != s.data() + s.size()) at(t).fail("expected " + what + " (a whole number)");
+    if (s.empty() || error != std::errc() || end != s.data() + s.size())
+      at(t).fail("expected " + what + " (a whole number)");
     if (x < min) at(t).fail(what + " must be >= " + std::to_string(min));
     return x;
   }
@@ -160,16 +165,19 @@ class Parser {
   // A simulated time with its unit: tu, d, h, min or s.
   double time_tu(const Token& t) const {
     const std::string s = word(t);
-    static const std::pair<const char*, double> units_tu[] = {
-        {"tu", 1.0}, {"d", 86400.0 / units::time_unit_s}, {"h", 3600.0 / units::time_unit_s},
-        {"min", 60.0 / units::time_unit_s}, {"s", 1.0 / units::time_unit_s}};
+    static const std::pair<const char*, double> units_tu[] = {{"tu", 1.0},
+                                                              {"d", 86400.0 / units::time_unit_s},
+                                                              {"h", 3600.0 / units::time_unit_s},
+                                                              {"min", 60.0 / units::time_unit_s},
+                                                              {"s", 1.0 / units::time_unit_s}};
     for (const auto& [unit, scale] : units_tu) {
       const std::string_view u(unit);
       if (s.size() > u.size() && s.compare(s.size() - u.size(), u.size(), u) == 0) {
         const std::string digits = s.substr(0, s.size() - u.size());
         double x = 0.0;
         const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), x);
-        if (error == std::errc() && end == digits.data() + digits.size() && std::isfinite(x) && x >= 0.0) return x * scale;
+        if (error == std::errc() && end == digits.data() + digits.size() && std::isfinite(x) && x >= 0.0)
+          return x * scale;
       }
     }
     at(t).fail("expected a simulated time >= 0 with a unit: tu, d, h, min or s (e.g. 12.5d, 3000tu)");
@@ -235,14 +243,16 @@ class Parser {
       at(w[1]).fail("unknown mouse action '" + what + "'; valid: move, press, release");
     }
     if (head == "wheel") {
-      if (w.size() != 2 && w.size() != 3) expect_words(w, w.size() < 2 ? 1 : 2, "wheel VERTICAL [HORIZONTAL] (notches)");
+      if (w.size() != 2 && w.size() != 3)
+        expect_words(w, w.size() < 2 ? 1 : 2, "wheel VERTICAL [HORIZONTAL] (notches)");
       return render::InputEvent::wheel(static_cast<float>(number(w[1], "notches")),
                                        w.size() == 3 ? static_cast<float>(number(w[2], "notches")) : 0.0f);
     }
     if (head == "key") {
       expect_words(w, 2, "key press|release NAME");
       const std::string what = word(w[1]);
-      if (what != "press" && what != "release") at(w[1]).fail("unknown key action '" + what + "'; valid: press, release");
+      if (what != "press" && what != "release")
+        at(w[1]).fail("unknown key action '" + what + "'; valid: press, release");
       const auto& names = replay_key_names();
       const auto it = std::find(names.begin(), names.end(), word(w[2]));
       if (it == names.end()) at(w[2]).fail("unknown key '" + w[2].text + "'; valid keys: " + join(names));
@@ -279,7 +289,9 @@ class Parser {
     ReplayHeader& h = script_.header;
     if (head == "scenario") {
       expect_words(w, 1, "scenario \"FILE.toml\"");
-      if (h.scenario_at) at(w[0]).fail("the scenario is already given at line " + std::to_string(h.scenario_at->line) + " of " + h.scenario_at->file);
+      if (h.scenario_at)
+        at(w[0]).fail("the scenario is already given at line " + std::to_string(h.scenario_at->line) + " of " +
+                      h.scenario_at->file);
       h.scenario_as_written = string_of(w[1]);
       h.scenario = (base_dir / h.scenario_as_written).lexically_normal();
       h.scenario_at = at(w[1]);
@@ -339,11 +351,13 @@ class Parser {
       stamp.at = at(w[0]);
       if (head == "@frame") {
         stamp.frame = integer(w[1], 0, "the frame");
-        if (last_frame_ && *stamp.frame < *last_frame_) at(w[1]).fail("time stamps must not decrease: frame " + std::to_string(*last_frame_) + " came before");
+        if (last_frame_ && *stamp.frame < *last_frame_)
+          at(w[1]).fail("time stamps must not decrease: frame " + std::to_string(*last_frame_) + " came before");
         last_frame_ = stamp.frame;
       } else {
         stamp.t_tu = time_tu(w[1]);
-        if (last_t_tu_ && stamp.t_tu < *last_t_tu_) at(w[1]).fail("time stamps must not decrease: a later time came before");
+        if (last_t_tu_ && stamp.t_tu < *last_t_tu_)
+          at(w[1]).fail("time stamps must not decrease: a later time came before");
         last_t_tu_ = stamp.t_tu;
       }
       stamp_ = stamp;
@@ -379,7 +393,8 @@ class Parser {
       if (s.text.empty() || s.text.find('/') != std::string::npos || s.text == "." || s.text == ".." ||
           s.text.find('\0') != std::string::npos)
         at(w[1]).fail("a snapshot name is a plain file name: not empty, no '/', not '.' or '..'");
-      if (s.text.rfind("frame_", 0) == 0) at(w[1]).fail("snapshot names starting with frame_ are reserved for the frames");
+      if (s.text.rfind("frame_", 0) == 0)
+        at(w[1]).fail("snapshot names starting with frame_ are reserved for the frames");
       if (!snapshot_names_.insert(s.text).second) at(w[1]).fail("snapshot \"" + s.text + "\" is already taken");
       script_.statements.push_back(std::move(s));
     } else if (head == "chapter") {
@@ -415,7 +430,8 @@ class Parser {
  public:
   void finish() {
     ReplayHeader& h = script_.header;
-    if (!h.scenario_at) throw ReplayError(script_.file.string(), 0, 0, "the header names no scenario (scenario \"FILE.toml\")");
+    if (!h.scenario_at)
+      throw ReplayError(script_.file.string(), 0, 0, "the header names no scenario (scenario \"FILE.toml\")");
     if (speed_ && !h.time_per_frame_tu) h.time_per_frame_tu = *speed_ / h.fps / units::time_unit_s;
     if (duration_s_) h.frames = std::max<long long>(1, std::llround(*duration_s_ * h.fps));
   }
@@ -440,8 +456,9 @@ bool ReplayScript::is_recording() const {
 
 const std::vector<std::string>& replay_key_names() {
   static const std::vector<std::string> names = {
-      "tab", "left", "right", "up", "down", "page_up", "page_down", "home", "end", "insert", "delete", "backspace", "space",
-      "enter", "escape", "keypad_enter", "a", "c", "v", "x", "y", "z", "ctrl", "shift", "alt", "super"};
+      "tab",    "left",   "right",     "up",    "down",  "page_up", "page_down",    "home", "end",
+      "insert", "delete", "backspace", "space", "enter", "escape",  "keypad_enter", "a",    "c",
+      "v",      "x",      "y",         "z",     "ctrl",  "shift",   "alt",          "super"};
   return names;
 }
 
@@ -462,7 +479,8 @@ render::InputEvent parse_input_statement(std::string_view line, const std::strin
   return Parser(unused).input_line(line, source_name, line_number);
 }
 
-ReplayScript parse_replay_text(std::string_view text, const std::string& source_name, const std::filesystem::path& base_dir) {
+ReplayScript parse_replay_text(std::string_view text, const std::string& source_name,
+                               const std::filesystem::path& base_dir) {
   ReplayScript script;
   script.file = source_name;
   Parser parser(script);

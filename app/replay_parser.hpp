@@ -17,7 +17,8 @@ namespace ff {
 
 ReplayScript parse_replay_file(const std::filesystem::path& file);
 // Same, from text: `source_name` names it in messages and includes resolve against base_dir.
-ReplayScript parse_replay_text(std::string_view text, const std::string& source_name, const std::filesystem::path& base_dir);
+ReplayScript parse_replay_text(std::string_view text, const std::string& source_name,
+                               const std::filesystem::path& base_dir);
 
 // One input statement (mouse move|press|release, wheel, key press|release, text; docs/REPLAY.md
 // "Input events") as its event, with the replay syntax (words, strings, comments). Throws

@@ -9,7 +9,8 @@
 
 namespace ff {
 
-ReplayParameterState ReplayParameterState::of(const ThrustConfig& thrust, const GravityConfig& gravity, std::size_t satellites) {
+ReplayParameterState ReplayParameterState::of(const ThrustConfig& thrust, const GravityConfig& gravity,
+                                              std::size_t satellites) {
   ReplayParameterState s;
   if (thrust.terms.size() == 1) {
     s.epsilon = thrust.terms.front().coefficient;
@@ -36,7 +37,8 @@ std::vector<std::pair<std::string, std::string>> applied_values(const ParameterC
   if (change.thrust_terms && change.thrust_terms->size() == 1) {
     const PowerTerm& term = change.thrust_terms->front();
     const bool power_changed = term.power != before.power;
-    if (term.coefficient != before.epsilon || !power_changed) out.emplace_back("thrust.epsilon", shortest_number(term.coefficient));
+    if (term.coefficient != before.epsilon || !power_changed)
+      out.emplace_back("thrust.epsilon", shortest_number(term.coefficient));
     if (power_changed) out.emplace_back("thrust.power", shortest_number(term.power));
   }
   for (const ThrusterSwitch& s : change.thrusters)
@@ -58,8 +60,7 @@ std::string input_statement(const render::InputEvent& e) {
   using render::InputEvent;
   static const char* const buttons[] = {"left", "right", "middle"};
   switch (e.kind) {
-    case InputEvent::Kind::mouse_move:
-      return "mouse move " + shortest_number(e.x) + " " + shortest_number(e.y);
+    case InputEvent::Kind::mouse_move: return "mouse move " + shortest_number(e.x) + " " + shortest_number(e.y);
     case InputEvent::Kind::mouse_button:
       return std::string("mouse ") + (e.down ? "press " : "release ") + buttons[static_cast<int>(e.button)];
     case InputEvent::Kind::mouse_wheel: {
@@ -68,10 +69,8 @@ std::string input_statement(const render::InputEvent& e) {
       if (e.x != 0.0f) line.append(" ").append(shortest_number(e.x));
       return line;
     }
-    case InputEvent::Kind::key:
-      return std::string("key ") + (e.down ? "press " : "release ") + replay_key_name(e.key);
-    case InputEvent::Kind::text:
-      return "text " + quoted(e.text);
+    case InputEvent::Kind::key: return std::string("key ") + (e.down ? "press " : "release ") + replay_key_name(e.key);
+    case InputEvent::Kind::text: return "text " + quoted(e.text);
   }
   return "";
 }

@@ -61,7 +61,9 @@ class ReplayRecorder {
     frames_[frame].script.push_back("applied " + name + " " + value);
   }
   // An input event fed to the overlay at `frame`.
-  void input(long long frame, const render::InputEvent& event) { frames_[frame].input.push_back(input_statement(event)); }
+  void input(long long frame, const render::InputEvent& event) {
+    frames_[frame].input.push_back(input_statement(event));
+  }
   // A value the overlay changed while drawing `frame` (it takes effect at frame + 1).
   void overlay_applied(long long frame, const std::string& name, const std::string& value) {
     frames_[frame].overlay.push_back("applied " + name + " " + value);

@@ -80,23 +80,16 @@ void apply_view(const ReplayStatement& s, render::RenderSettings& v) {
     case ReplayParameterKind::camera_target:
       v.camera_target = s.value == "earth" ? render::CameraTarget::earth : render::CameraTarget::formation;
       break;
-    case ReplayParameterKind::camera_azimuth:
-      v.camera_azimuth_deg = s.number;
-      break;
-    case ReplayParameterKind::camera_elevation:
-      v.camera_elevation_deg = s.number;
-      break;
-    case ReplayParameterKind::camera_zoom:
-      v.camera_zoom = s.number;
-      break;
+    case ReplayParameterKind::camera_azimuth: v.camera_azimuth_deg = s.number; break;
+    case ReplayParameterKind::camera_elevation: v.camera_elevation_deg = s.number; break;
+    case ReplayParameterKind::camera_zoom: v.camera_zoom = s.number; break;
     case ReplayParameterKind::layout:
       v.hill_layout = s.value == "split" ? render::HillLayout::split : render::HillLayout::inset;
       break;
     case ReplayParameterKind::hill_centre:
       v.hill_centre = s.value == "barycentre" ? render::HillCentre::barycentre : render::HillCentre::satellite1;
       break;
-    default:
-      break;
+    default: break;
   }
 }
 
@@ -114,24 +107,20 @@ bool is_sim(const std::string& name) {
 }
 
 // The change a `set` or `applied` of a simulation parameter makes from `state` (which it updates).
-ParameterChange change_of(const std::string& name, const std::string& value, double number, ReplayParameterState& state) {
+ParameterChange change_of(const std::string& name, const std::string& value, double number,
+                          ReplayParameterState& state) {
   const ReplayParameter p = *find_replay_parameter(name);
   ParameterChange c;
   switch (p.kind) {
-    case ReplayParameterKind::thrust_epsilon:
-      c.thrust_terms = std::vector<PowerTerm>{{state.power, number}};
-      break;
-    case ReplayParameterKind::thrust_power:
-      c.thrust_terms = std::vector<PowerTerm>{{number, state.epsilon}};
-      break;
+    case ReplayParameterKind::thrust_epsilon: c.thrust_terms = std::vector<PowerTerm>{{state.power, number}}; break;
+    case ReplayParameterKind::thrust_power: c.thrust_terms = std::vector<PowerTerm>{{number, state.epsilon}}; break;
     case ReplayParameterKind::thruster:
       c.thrusters.push_back({static_cast<std::size_t>(p.satellite - 1), value == "on"});
       break;
     case ReplayParameterKind::gravity:
       c.gravity = value == "point" ? GravityKind::point : value == "j2" ? GravityKind::j2 : GravityKind::harmonics;
       break;
-    default:
-      break;
+    default: break;
   }
   state.apply(c);
   return c;
@@ -146,18 +135,12 @@ void merge(ParameterChange& into, const ParameterChange& next) {
 
 std::string statement_line(const ReplayStatement& s) {
   switch (s.kind) {
-    case Kind::set:
-      return "set " + s.name + " " + s.value;
-    case Kind::pause:
-      return "pause";
-    case Kind::resume:
-      return "resume";
-    case Kind::snapshot:
-      return "snapshot " + quoted(s.text);
-    case Kind::chapter:
-      return "chapter " + quoted(s.text);
-    default:
-      return "";
+    case Kind::set: return "set " + s.name + " " + s.value;
+    case Kind::pause: return "pause";
+    case Kind::resume: return "resume";
+    case Kind::snapshot: return "snapshot " + quoted(s.text);
+    case Kind::chapter: return "chapter " + quoted(s.text);
+    default: return "";
   }
 }
 
@@ -171,7 +154,9 @@ std::string widget_list(const render::Overlay& overlay) {
 
 void check_replay_outputs(const ReplayTimeline& tl, const ReplayRunOptions& o) {
   if (o.force) return;
-  const auto fail = [](const fs::path& p) { throw ReplayError(p.string(), 0, 0, "output exists (use --force to overwrite)"); };
+  const auto fail = [](const fs::path& p) {
+    throw ReplayError(p.string(), 0, 0, "output exists (use --force to overwrite)");
+  };
   std::error_code ec;
   if (fs::exists(o.out / "checkpoint.ffck", ec))
     throw ReplayError(o.out.string(), 0, 0,
@@ -202,7 +187,8 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
   for (const ReplayStatement& s : frame_at(0).statements)
     if (s.kind == Kind::set && is_view(s.name)) apply_view(s, view);
 
-  ReplayRecorder recorder({h.scenario, h.width_px, h.height_px, h.fps, h.overlay, tl.initial_time_per_frame_tu, tl.frames});
+  ReplayRecorder recorder(
+      {h.scenario, h.width_px, h.height_px, h.fps, h.overlay, tl.initial_time_per_frame_tu, tl.frames});
   ReplayParameterState state = ReplayParameterState::of(tl.setup.thrust, tl.setup.gravity, tl.setup.initial.size());
 
   // Statements of frame q: recorded, and the simulation sets folded into one change (after the
@@ -217,8 +203,8 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
       if (s.kind != Kind::set) continue;
       if (f.echo[i] && f.echo[i]->value != s.value)
         throw ReplayDiverged("replay diverged at frame " + std::to_string(q) + ": " + f.echo[i]->at.file + ":" +
-                             std::to_string(f.echo[i]->at.line) + " records applied " + s.name + " " + f.echo[i]->value +
-                             " but the set gives " + s.value);
+                             std::to_string(f.echo[i]->at.line) + " records applied " + s.name + " " +
+                             f.echo[i]->value + " but the set gives " + s.value);
       recorder.applied(q, s.name, s.value);
       if (is_sim(s.name)) merge(before, change_of(s.name, s.value, s.number, state));
     }
@@ -233,7 +219,8 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
   // Trail snapshots per frame: as live mode, from the time per frame in force (a pause keeps it).
   const auto trail_counts = [&](const std::vector<double>& rates_tu) {
     std::vector<long long> counts;
-    for (long long q = 0; q < tl.frames; ++q) counts.push_back(trail_snapshots_per_frame(tl.setup.initial, rates_tu[q]));
+    for (long long q = 0; q < tl.frames; ++q)
+      counts.push_back(trail_snapshots_per_frame(tl.setup.initial, rates_tu[q]));
     return counts;
   };
 
@@ -244,7 +231,8 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
   std::unique_ptr<render::Overlay> overlay;
   if (h.overlay) {
     overlay = std::make_unique<render::Overlay>(
-        *context, render::OverlaySettings{view.width_px, view.height_px, static_cast<double>(h.fps), tl.time_scale.front()},
+        *context,
+        render::OverlaySettings{view.width_px, view.height_px, static_cast<double>(h.fps), tl.time_scale.front()},
         render::default_render_assets());
     for (const auto& w : overlay->warnings()) result.warnings.push_back(w);
   }
@@ -280,12 +268,13 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
     sinks.push_back(std::move(writer));
   } else {
     fs::create_directories(o.out);
-    sinks.push_back(std::make_unique<PngSequenceWriter>(o.out, view.width_px, view.height_px, "frame_%06d.png", o.resume_from));
+    sinks.push_back(
+        std::make_unique<PngSequenceWriter>(o.out, view.width_px, view.height_px, "frame_%06d.png", o.resume_from));
   }
   if (!o.frames_dir.empty()) {
     fs::create_directories(o.frames_dir);
-    sinks.push_back(
-        std::make_unique<PngSequenceWriter>(o.frames_dir, view.width_px, view.height_px, "frame_%06d.png", o.resume_from));
+    sinks.push_back(std::make_unique<PngSequenceWriter>(o.frames_dir, view.width_px, view.height_px, "frame_%06d.png",
+                                                        o.resume_from));
   }
   FrameTap tap(std::make_unique<FrameSinks>(std::move(sinks)), std::move(snapshots), o);
 
@@ -325,11 +314,11 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
       }
       const ReplayStatement* expected = recorded.empty() ? nullptr : recorded.front().applied;
       if (!expected || expected->name != name || expected->value != value)
-        throw ReplayDiverged("replay diverged at frame " + std::to_string(q) + ": the overlay applied " + name + " " + value +
-                             (!expected ? std::string(", and the recording has no further change")
-                                        : ", the recording's next change is applied " + expected->name + " " +
-                                              expected->value + " (" + expected->at.file + ":" +
-                                              std::to_string(expected->at.line) + ")"));
+        throw ReplayDiverged(
+            "replay diverged at frame " + std::to_string(q) + ": the overlay applied " + name + " " + value +
+            (!expected ? std::string(", and the recording has no further change")
+                       : ", the recording's next change is applied " + expected->name + " " + expected->value + " (" +
+                             expected->at.file + ":" + std::to_string(expected->at.line) + ")"));
       recorded.pop_front();
     }
     if (!tl.recording) {
@@ -342,15 +331,16 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
         clock.compute();
         scales.assign(clock.scales().begin(), clock.scales().begin() + tl.frames);
         if (q + 2 < tl.frames)
-          producer.retime(q + 2, {clock.times().begin(), clock.times().begin() + tl.frames}, trail_counts(clock.rates()));
+          producer.retime(q + 2, {clock.times().begin(), clock.times().begin() + tl.frames},
+                          trail_counts(clock.rates()));
       }
     }
     if (tl.recording) {
       if (!recorded.empty() && recorded.front().frame <= q) {
         const ReplayStatement& s = *recorded.front().applied;
-        throw ReplayDiverged("replay diverged at frame " + std::to_string(recorded.front().frame) + ": the recording applies " +
-                             s.name + " " + s.value + " (" + s.at.file + ":" + std::to_string(s.at.line) +
-                             ") but the overlay made no such change");
+        throw ReplayDiverged("replay diverged at frame " + std::to_string(recorded.front().frame) +
+                             ": the recording applies " + s.name + " " + s.value + " (" + s.at.file + ":" +
+                             std::to_string(s.at.line) + ") but the overlay made no such change");
       }
       // The recorded values are what is applied.
       for (const ReplayStatement& s : frame_at(q).overlay_applied) {
@@ -383,7 +373,9 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
         if (s.kind == Kind::input) feed(s.event);
         if (s.kind != Kind::click && s.kind != Kind::drag) continue;
         const auto rect = overlay->widget_rect(s.text);
-        if (!rect) s.at.fail("no widget \"" + s.text + "\" on screen in frame " + std::to_string(q - 1) + "; widgets: " + widget_list(*overlay));
+        if (!rect)
+          s.at.fail("no widget \"" + s.text + "\" on screen in frame " + std::to_string(q - 1) +
+                    "; widgets: " + widget_list(*overlay));
         result.targets.push_back({q, s.text, *rect});
         if (s.kind == Kind::click) {
           feed(render::InputEvent::move(std::floor(rect->centre_x()), std::floor(rect->centre_y())));
@@ -399,7 +391,8 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
         const long long j = q - it->start;
         if (j >= 1) {
           const double f = it->from + (it->to - it->from) * (static_cast<double>(j) / static_cast<double>(it->frames));
-          feed(render::InputEvent::move(it->rect.slider_x(j == it->frames ? it->to : f), std::floor(it->rect.centre_y())));
+          feed(render::InputEvent::move(it->rect.slider_x(j == it->frames ? it->to : f),
+                                        std::floor(it->rect.centre_y())));
           if (j == it->frames) {
             feed(render::InputEvent::release(render::MouseButton::left));
             it = drags.erase(it);
@@ -422,7 +415,8 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
   });
   const long long written = pipeline.run();
   const auto& image_hashes = tap.hashes();
-  for (std::size_t q = 0; q < result.frames.size() && q < image_hashes.size(); ++q) result.frames[q].image = image_hashes[q];
+  for (std::size_t q = 0; q < result.frames.size() && q < image_hashes.size(); ++q)
+    result.frames[q].image = image_hashes[q];
   result.status = producer.status();
   progress.finish(o.quiet ? "" : "wrote " + std::to_string(written) + " frames to " + o.out.string());
   result.recording = recorder.text(o.record.empty() ? fs::path(".") : o.record.parent_path());
@@ -433,7 +427,8 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
 std::string hash_lines(const ReplayResult& result) {
   std::string out;
   for (std::size_t q = 0; q < result.frames.size(); ++q)
-    out += "frame " + std::to_string(q) + " sim " + hash_hex(result.frames[q].sim) + " image " + hash_hex(result.frames[q].image) + "\n";
+    out += "frame " + std::to_string(q) + " sim " + hash_hex(result.frames[q].sim) + " image " +
+           hash_hex(result.frames[q].image) + "\n";
   out += "final sim " + hash_hex(result.final_sim) + "\n";
   return out;
 }

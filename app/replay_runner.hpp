@@ -60,7 +60,7 @@ struct ReplayResult {
   std::vector<ReplayFrameHash> frames;
   std::uint64_t final_sim = 0;
   RunStatus status = RunStatus::ok;
-  std::string recording;  // the recording's text (scenario relative to the record file's folder)
+  std::string recording;                     // the recording's text (scenario relative to the record file's folder)
   std::vector<std::string> overlay_applied;  // "frame N: applied NAME VALUE", the overlay's changes
   // Where each click and drag went: its frame, widget path and the widget's place then.
   struct Target {

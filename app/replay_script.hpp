@@ -47,8 +47,8 @@ struct ReplayStamp {
 
 struct ReplayStatement {
   enum class Kind {
-    set,       // name value
-    ramp,      // name from to over `frames`
+    set,   // name value
+    ramp,  // name from to over `frames`
     pause,
     resume,
     snapshot,  // text: file name
@@ -60,12 +60,12 @@ struct ReplayStatement {
   };
   Kind kind = Kind::set;
   ReplayPosition at;
-  std::string name;        // set, ramp, applied: the parameter's documented name ("thruster.2")
-  std::string value;       // set, applied: the value word normalized ("off", "2e-06", "barycentre")
-  double number = 0.0;     // set, applied of a numeric parameter; ramp: start; drag: start fraction
-  double number_end = 0.0; // ramp: end; drag: end fraction
-  long long frames = 0;    // ramp, drag: the interval
-  std::string text;        // snapshot, chapter, click, drag
+  std::string name;         // set, ramp, applied: the parameter's documented name ("thruster.2")
+  std::string value;        // set, applied: the value word normalized ("off", "2e-06", "barycentre")
+  double number = 0.0;      // set, applied of a numeric parameter; ramp: start; drag: start fraction
+  double number_end = 0.0;  // ramp: end; drag: end fraction
+  long long frames = 0;     // ramp, drag: the interval
+  std::string text;         // snapshot, chapter, click, drag
   render::InputEvent event;
   // The time stamp in force (none: before the first stamp, i.e. frame 0).
   std::optional<ReplayStamp> stamp;

@@ -56,7 +56,8 @@ using Kind = ReplayStatement::Kind;
 std::vector<std::string> overlay_widget_paths(std::size_t satellites) {
   std::vector<std::string> paths = {"Status", "Parameters", "Chapter", "Epsilon", "Power n", "Thrusters"};
   for (std::size_t k = 1; k <= satellites; ++k) paths.push_back("Thrusters/Satellite " + std::to_string(k));
-  for (const char* p : {"Gravity", "Gravity/point", "Gravity/J2", "Gravity/harmonics", "Time-scale"}) paths.emplace_back(p);
+  for (const char* p : {"Gravity", "Gravity/point", "Gravity/J2", "Gravity/harmonics", "Time-scale"})
+    paths.emplace_back(p);
   return paths;
 }
 
@@ -109,15 +110,15 @@ void check_against_scenario(const ReplayStatement& s, const SimulationSetup& set
       }
       break;
     }
-    default:
-      break;
+    default: break;
   }
 }
 
 }  // namespace
 
 ReplayTimeline resolve_replay(ReplayScript script, const std::filesystem::path& asset_dir,
-                              std::optional<std::pair<int, int>> size_override, std::optional<long long> frames_override) {
+                              std::optional<std::pair<int, int>> size_override,
+                              std::optional<long long> frames_override) {
   ReplayTimeline tl;
   ReplayHeader& h = script.header;
   try {
@@ -134,8 +135,10 @@ ReplayTimeline resolve_replay(ReplayScript script, const std::filesystem::path& 
   }
   if (size_override) std::tie(h.width_px, h.height_px) = *size_override;
   tl.frames = h.frames.value_or(10LL * h.fps);
-  if (tl.frames < 1 || tl.frames > 10'000'000) throw ReplayError(script.file.string(), 0, 0, "the replay needs 1 to 1e7 frames");
-  tl.initial_time_per_frame_tu = h.time_per_frame_tu.value_or(tl.scenario.run.duration_tu / static_cast<double>(tl.frames));
+  if (tl.frames < 1 || tl.frames > 10'000'000)
+    throw ReplayError(script.file.string(), 0, 0, "the replay needs 1 to 1e7 frames");
+  tl.initial_time_per_frame_tu =
+      h.time_per_frame_tu.value_or(tl.scenario.run.duration_tu / static_cast<double>(tl.frames));
   if (!(tl.initial_time_per_frame_tu > 0.0) || !std::isfinite(tl.initial_time_per_frame_tu))
     throw ReplayError(script.file.string(), 0, 0, "bad time per frame");
   tl.recording = script.is_recording();
@@ -151,7 +154,8 @@ ReplayTimeline resolve_replay(ReplayScript script, const std::filesystem::path& 
   };
   for (const ReplayStatement& s : script.statements) {
     // A new stamp: resolve it to a frame.
-    if (s.stamp && (!last_stamp || s.stamp->at.line != last_stamp->at.line || s.stamp->at.file != last_stamp->at.file)) {
+    if (s.stamp &&
+        (!last_stamp || s.stamp->at.line != last_stamp->at.line || s.stamp->at.file != last_stamp->at.file)) {
       last_stamp = &*s.stamp;
       long long q = 0;
       if (s.stamp->frame) {
@@ -163,15 +167,20 @@ ReplayTimeline resolve_replay(ReplayScript script, const std::filesystem::path& 
                            shortest_number(clock.times().back()) + " tu (frame " + std::to_string(tl.frames - 1) + ")");
         q = *found;
       }
-      if (q < frame) s.stamp->at.fail("this time stamp is frame " + std::to_string(q) + ", before frame " + std::to_string(frame) + " of an earlier stamp");
-      if (q >= tl.frames) s.stamp->at.fail("frame " + std::to_string(q) + " is past the end (the replay has " + std::to_string(tl.frames) + " frames, 0.." + std::to_string(tl.frames - 1) + ")");
+      if (q < frame)
+        s.stamp->at.fail("this time stamp is frame " + std::to_string(q) + ", before frame " + std::to_string(frame) +
+                         " of an earlier stamp");
+      if (q >= tl.frames)
+        s.stamp->at.fail("frame " + std::to_string(q) + " is past the end (the replay has " +
+                         std::to_string(tl.frames) + " frames, 0.." + std::to_string(tl.frames - 1) + ")");
       frame = q;
     }
     check_against_scenario(s, tl.setup, h.overlay);
     switch (s.kind) {
       case Kind::ramp: {
         if (frame + s.frames >= tl.frames)
-          s.at.fail("the ramp ends at frame " + std::to_string(frame + s.frames) + ", past the last frame " + std::to_string(tl.frames - 1));
+          s.at.fail("the ramp ends at frame " + std::to_string(frame + s.frames) + ", past the last frame " +
+                    std::to_string(tl.frames - 1));
         for (long long j = 0; j <= s.frames; ++j) {
           ReplayStatement step = s;
           step.kind = Kind::set;
@@ -185,14 +194,15 @@ ReplayTimeline resolve_replay(ReplayScript script, const std::filesystem::path& 
       }
       case Kind::drag:
         if (frame + s.frames >= tl.frames)
-          s.at.fail("the drag ends at frame " + std::to_string(frame + s.frames) + ", past the last frame " + std::to_string(tl.frames - 1));
+          s.at.fail("the drag ends at frame " + std::to_string(frame + s.frames) + ", past the last frame " +
+                    std::to_string(tl.frames - 1));
         place(s, frame);
         break;
       case Kind::applied: {
         ReplayFrame& f = tl.at[frame];
         // An echo: directly after a set of this frame with the same name and no echo yet.
-        if (!f.statements.empty() && f.statements.back().kind == Kind::set && !f.echo.back() && f.overlay_applied.empty() &&
-            f.statements.back().name == s.name) {
+        if (!f.statements.empty() && f.statements.back().kind == Kind::set && !f.echo.back() &&
+            f.overlay_applied.empty() && f.statements.back().name == s.name) {
           f.echo.back() = s;
         } else {
           // The overlay's change of this frame: a new time-scale sets the step from the next frame on.
@@ -213,8 +223,7 @@ ReplayTimeline resolve_replay(ReplayScript script, const std::filesystem::path& 
         clock.resume(frame);
         place(s, frame);
         break;
-      default:
-        place(s, frame);
+      default: place(s, frame);
     }
   }
   clock.compute();

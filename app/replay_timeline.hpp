@@ -23,7 +23,8 @@ namespace ff {
 class ReplayFrameClock {
  public:
   ReplayFrameClock() = default;
-  ReplayFrameClock(long long frames, double time_per_frame_tu, int fps) : frames_(frames), fps_(fps), initial_tu_(time_per_frame_tu) {}
+  ReplayFrameClock(long long frames, double time_per_frame_tu, int fps)
+      : frames_(frames), fps_(fps), initial_tu_(time_per_frame_tu) {}
 
   // From frame q on, S = seconds_per_second (> 0) simulated seconds per video second.
   void set_time_scale(long long q, double seconds_per_second);

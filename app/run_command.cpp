@@ -181,8 +181,10 @@ int run(const RunOptions& options) {
   }
 
   if (!resuming && !options.force &&
-      (std::filesystem::exists(csv_path) || std::filesystem::exists(summary_path) || std::filesystem::exists(checkpoint_path))) {
-    std::fprintf(stderr, "%s: output exists (use --force to overwrite, or --resume %s to continue a checkpointed run)\n",
+      (std::filesystem::exists(csv_path) || std::filesystem::exists(summary_path) ||
+       std::filesystem::exists(checkpoint_path))) {
+    std::fprintf(stderr,
+                 "%s: output exists (use --force to overwrite, or --resume %s to continue a checkpointed run)\n",
                  out_dir.c_str(), out_dir.c_str());
     return kExitBadInput;
   }
@@ -284,7 +286,9 @@ int run(const RunOptions& options) {
       if (signal != 0 || due) save_checkpoint(k + 1);
       if (signal != 0) {
         progress.finish("");
-        std::fprintf(stderr, "formflight run: interrupted at t = %.6f tu; checkpoint written; continue with: formflight run --resume %s\n",
+        std::fprintf(stderr,
+                     "formflight run: interrupted at t = %.6f tu; checkpoint written; continue with: formflight run "
+                     "--resume %s\n",
                      sim->state().t_tu, out_dir.c_str());
         return 128 + signal;
       }
@@ -293,14 +297,14 @@ int run(const RunOptions& options) {
     // then the checkpoint goes (a kill in between resumes and writes the same files again).
     csv->write(block);
     csv->sync();
-    write_file_atomically(summary_path, summary_json(scenario, *sim, status, stats.summarize(), wall_now(), stats.samples(),
-                                                     stats.last_time_tu()));
+    write_file_atomically(summary_path, summary_json(scenario, *sim, status, stats.summarize(), wall_now(),
+                                                     stats.samples(), stats.last_time_tu()));
     csv->commit();
     std::filesystem::remove(checkpoint_path, ec);
     if (status != "ok") {
       progress.finish("");
-      std::fprintf(stderr, "run stopped at t = %.6f tu: %s (outputs hold the last good state)\n",
-                   stats.last_time_tu(), status.c_str());
+      std::fprintf(stderr, "run stopped at t = %.6f tu: %s (outputs hold the last good state)\n", stats.last_time_tu(),
+                   status.c_str());
       return kExitPhysicalEvent;
     }
     progress.finish(options.quiet ? "" : "wrote " + csv_path.string() + " and " + summary_path.string());

@@ -33,7 +33,8 @@ std::string timeseries_header(std::size_t satellites) {
   std::string h = "t_tu";
   for (std::size_t k = 2; k <= satellites; ++k) {
     const std::string s = "_1" + std::to_string(k);
-    h += ",theta" + s + "_rad,etilde" + s + ",dist" + s + "_km,hill_x" + s + "_km,hill_y" + s + "_km,hill_z" + s + "_km";
+    h +=
+        ",theta" + s + "_rad,etilde" + s + ",dist" + s + "_km,hill_x" + s + "_km,hill_y" + s + "_km,hill_z" + s + "_km";
   }
   for (std::size_t k = 1; k <= satellites; ++k) h += ",a_" + std::to_string(k) + "_km,e_" + std::to_string(k);
   return h + "\n";
@@ -60,7 +61,8 @@ void append_timeseries_row(std::string& out, const SampleDiagnostics& d) {
   out += '\n';
 }
 
-RunStatistics::RunStatistics(std::size_t satellites, double window_tu, ThrustConfig thrust) : thrust_(std::move(thrust)) {
+RunStatistics::RunStatistics(std::size_t satellites, double window_tu, ThrustConfig thrust)
+    : thrust_(std::move(thrust)) {
   for (std::size_t k = 1; k < satellites; ++k) {
     pairs_.push_back(PairAccumulator{ThetaOscillation(window_tu), 0.0, std::numeric_limits<double>::infinity(),
                                      -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
@@ -126,7 +128,8 @@ void RunStatistics::save(StateWriter& out) const {
   out.u64(pairs_.size());
   for (const PairAccumulator& acc : pairs_) {
     acc.theta.save(out);
-    for (double x : {acc.etilde_sum, acc.etilde_min, acc.etilde_max, acc.distance_min, acc.distance_max, acc.a_sum}) out.f64(x);
+    for (double x : {acc.etilde_sum, acc.etilde_min, acc.etilde_max, acc.distance_min, acc.distance_max, acc.a_sum})
+      out.f64(x);
   }
 }
 
@@ -137,7 +140,8 @@ void RunStatistics::load(StateReader& in) {
   if (in.u64() != pairs_.size()) throw StateFormatError("checkpoint: wrong number of satellite pairs");
   for (PairAccumulator& acc : pairs_) {
     acc.theta.load(in);
-    for (double* x : {&acc.etilde_sum, &acc.etilde_min, &acc.etilde_max, &acc.distance_min, &acc.distance_max, &acc.a_sum})
+    for (double* x :
+         {&acc.etilde_sum, &acc.etilde_min, &acc.etilde_max, &acc.distance_min, &acc.distance_max, &acc.a_sum})
       *x = in.f64();
   }
 }

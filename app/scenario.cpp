@@ -8,7 +8,6 @@
 
 namespace ff {
 
-
 Scenario parse_scenario(std::string_view text, const std::string& source_name, const std::filesystem::path& base_dir,
                         const std::filesystem::path& asset_dir) {
   using namespace scenario_toml;

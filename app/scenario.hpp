@@ -7,13 +7,13 @@
 #include <vector>
 
 #include "sim/formation.hpp"
-#include "sim/source_error.hpp"
 #include "sim/model_config.hpp"
+#include "sim/source_error.hpp"
 
 namespace ff {
 
 struct IntegratorConfig {
-  std::string method;        // one of integrator_names(); empty = the default
+  std::string method;  // one of integrator_names(); empty = the default
   double tolerance = 1e-12;
 };
 
@@ -25,7 +25,7 @@ struct RunConfig {
 struct Scenario {
   std::filesystem::path path;  // the file it was read from (empty for text)
   std::string title;
-  std::string field_name;      // harmonics: as written in the file ("egm96_to36" or a path)
+  std::string field_name;  // harmonics: as written in the file ("egm96_to36" or a path)
   GravityConfig gravity;
   ThrustConfig thrust;
   FormationRecipe formation;

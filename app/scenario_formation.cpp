@@ -38,7 +38,8 @@ void check_orbit_above_surface(const TableReader& t, std::string_view a_key, dou
   }
   const double perigee_km = a_km * (1.0 - e);
   if (!(perigee_km > units::earth_radius_km)) {
-    t.fail(t.has("e") ? "e" : a_key, "perigee a (1 - e) = " + km(perigee_km) + " is below the Earth's surface" + kSurface);
+    t.fail(t.has("e") ? "e" : a_key,
+           "perigee a (1 - e) = " + km(perigee_km) + " is below the Earth's surface" + kSurface);
   }
 }
 
@@ -98,7 +99,8 @@ CartesianState read_override_state(const TableReader& t) {
   s.r = t.source().vector3(*t.find("r_km"), t.qualified("r_km")) / units::earth_radius_km;
   s.v = t.source().vector3(*t.find("v_kmps"), t.qualified("v_kmps")) / units::velocity_unit_kmps;
   const double r_km = units::re_to_km(s.r.norm());
-  if (!(r_km > units::earth_radius_km)) t.fail("r_km", "|r| = " + km(r_km) + " is not above the Earth's surface" + kSurface);
+  if (!(r_km > units::earth_radius_km))
+    t.fail("r_km", "|r| = " + km(r_km) + " is not above the Earth's surface" + kSurface);
   // Two-body orbit of the state (mu = 1): vis-viva for a, p = h^2 = a (1 - e^2) for e.
   const double inverse_a = 2.0 / s.r.norm() - s.v.squaredNorm();
   if (!(inverse_a > 0.0)) t.fail("v_kmps", "the state is not a bound orbit (speed at or above escape speed)");
@@ -130,7 +132,8 @@ std::vector<SatelliteOverride> read_satellites(const Source& source, const toml:
       t.fail("index", "must be in [1, " + std::to_string(recipe.satellites) + "] (formation.satellites), got " +
                           std::to_string(*index));
     }
-    if (seen[static_cast<std::size_t>(*index)]) t.fail("index", "satellite " + std::to_string(*index) + " is given twice");
+    if (seen[static_cast<std::size_t>(*index)])
+      t.fail("index", "satellite " + std::to_string(*index) + " is given twice");
     seen[static_cast<std::size_t>(*index)] = true;
 
     for (std::string_view element : kElementKeys) {

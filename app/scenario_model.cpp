@@ -45,7 +45,8 @@ Epoch read_epoch(const TableReader& t) {
     char text[48];
     std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02d:%02d.%09u", static_cast<int>(v.date.year),
                   static_cast<int>(v.date.month), static_cast<int>(v.date.day), static_cast<int>(v.time.hour),
-                  static_cast<int>(v.time.minute), static_cast<int>(v.time.second), static_cast<unsigned>(v.time.nanosecond));
+                  static_cast<int>(v.time.minute), static_cast<int>(v.time.second),
+                  static_cast<unsigned>(v.time.nanosecond));
     return epoch_from_text(t, text);
   }
   t.fail("epoch", "expected a date-time string \"YYYY-MM-DDTHH:MM:SS[.fff]\" (TT)");
@@ -58,7 +59,8 @@ void read_third_bodies(const TableReader& t, GravityConfig& g) {
     const toml::node& node = (*bodies)[k];
     const std::string body = t.source().string(node, t.qualified("third_bodies") + "[" + std::to_string(k) + "]");
     bool* flag = body == "sun" ? &g.sun : body == "moon" ? &g.moon : nullptr;
-    if (flag == nullptr) t.source().fail(node, "model.third_bodies: unknown body \"" + body + "\"; valid: \"sun\", \"moon\"");
+    if (flag == nullptr)
+      t.source().fail(node, "model.third_bodies: unknown body \"" + body + "\"; valid: \"sun\", \"moon\"");
     if (*flag) t.source().fail(node, "model.third_bodies: \"" + body + "\" is listed twice");
     *flag = true;
   }

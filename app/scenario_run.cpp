@@ -42,7 +42,8 @@ IntegratorConfig read_integrator(const Source& source, const toml::table* table)
 }
 
 RunConfig read_run(const Source& source, const toml::table* table) {
-  const TableReader t(source, table_or_empty(table), "run", header_of(table), {"duration_tu", "duration_days", "sample_tu"});
+  const TableReader t(source, table_or_empty(table), "run", header_of(table),
+                      {"duration_tu", "duration_days", "sample_tu"});
   t.exclusive("duration_tu", "duration_days");
   RunConfig c;
   std::string_view duration_key = "duration_tu";

@@ -19,7 +19,6 @@ FormationRecipe read_formation(const Source& source, const toml::table* table);
 std::vector<SatelliteOverride> read_satellites(const Source& source, const toml::array& satellites,
                                                const FormationRecipe& recipe);
 
-
 // [model]. field_name receives the field as written (harmonics only); the resolved path goes
 // into GravityConfig::field_path.
 GravityConfig read_model(const Source& source, const toml::table* table, const std::filesystem::path& base_dir,

@@ -21,7 +21,8 @@ constexpr double kLargestPower = 10.0;
 std::string law_limits_error(const PowerTerm& term) {
   if (!(std::abs(term.power) <= kLargestPower)) return "power n = " + to_text(term.power) + " is outside [-10, 10]";
   if (!(std::abs(term.coefficient) <= kLargestCoefficient))
-    return "coefficient " + to_text(term.coefficient) + " is outside [-10, 10] GM_E/R_E^2 (ten times the surface gravity)";
+    return "coefficient " + to_text(term.coefficient) +
+           " is outside [-10, 10] GM_E/R_E^2 (ten times the surface gravity)";
   return {};
 }
 
@@ -31,14 +32,16 @@ std::vector<PowerTerm> read_terms(const TableReader& t) {
   for (std::size_t k = 0; k < terms.size(); ++k) {
     const std::string what = t.qualified("terms") + "[" + std::to_string(k) + "]";
     const toml::array& pair = t.source().array(terms[k], what);
-    if (pair.size() != 2) t.source().fail(terms[k], what + ": expected [n, c_n], got " + std::to_string(pair.size()) + " values");
+    if (pair.size() != 2)
+      t.source().fail(terms[k], what + ": expected [n, c_n], got " + std::to_string(pair.size()) + " values");
     PowerTerm term;
     term.power = t.source().number(pair[0], what + " power n");
     term.coefficient = t.source().number(pair[1], what + " coefficient c_n");
     if (term.power == 0.0) t.source().fail(pair[0], what + ": power n = 0 is a constant potential and exerts no force");
     if (const std::string why = law_limits_error(term); !why.empty()) t.source().fail(terms[k], what + ": " + why);
     for (const PowerTerm& earlier : out) {
-      if (earlier.power == term.power) t.source().fail(pair[0], what + ": power n = " + to_text(term.power) + " is given twice");
+      if (earlier.power == term.power)
+        t.source().fail(pair[0], what + ": power n = " + to_text(term.power) + " is given twice");
     }
     out.push_back(term);
   }
@@ -68,7 +71,8 @@ std::vector<bool> read_thrusters(const TableReader& t, int satellites) {
   const toml::node* node = t.find("thrusters");
   if (node == nullptr) return {};
   if (const auto* s = node->as_string()) {
-    if (s->get() != "all") t.fail("thrusters", "expected \"all\" or a list of satellite indices, got \"" + s->get() + "\"");
+    if (s->get() != "all")
+      t.fail("thrusters", "expected \"all\" or a list of satellite indices, got \"" + s->get() + "\"");
     return {};
   }
   if (!node->is_array()) t.fail("thrusters", "expected \"all\" or a list of 1-based satellite indices such as [2]");
@@ -82,7 +86,8 @@ std::vector<bool> read_thrusters(const TableReader& t, int satellites) {
                                    "] (formation.satellites), got " + std::to_string(index));
     }
     const auto slot = static_cast<std::size_t>(index - 1);
-    if (has_thruster[slot]) t.source().fail(list[k], what + ": satellite " + std::to_string(index) + " is listed twice");
+    if (has_thruster[slot])
+      t.source().fail(list[k], what + ": satellite " + std::to_string(index) + " is listed twice");
     has_thruster[slot] = true;
   }
   return has_thruster;
@@ -91,8 +96,9 @@ std::vector<bool> read_thrusters(const TableReader& t, int satellites) {
 }  // namespace
 
 ThrustConfig read_thrust(const Source& source, const toml::table* table, int satellites) {
-  const TableReader t(source, table_or_empty(table), "thrust", header_of(table),
-                      {"epsilon", "epsilon_mps2", "power", "terms", "thrusters", "coupling", "direction_noise", "seed"});
+  const TableReader t(
+      source, table_or_empty(table), "thrust", header_of(table),
+      {"epsilon", "epsilon_mps2", "power", "terms", "thrusters", "coupling", "direction_noise", "seed"});
   t.exclusive("epsilon", "epsilon_mps2");
   for (std::string_view key : {"epsilon", "epsilon_mps2", "power"}) t.exclusive(key, "terms");
 
@@ -113,7 +119,8 @@ ThrustConfig read_thrust(const Source& source, const toml::table* table, int sat
   const bool constant_law = c.terms.empty() || (c.terms.size() == 1 && c.terms[0].power == 1.0);
   if (!constant_law && c.coupling == ThrustCoupling::mean_direction) {
     if (t.has("coupling"))
-      t.fail("coupling", "mean_direction is defined for the constant law only (one term with power 1); use \"pairwise\"");
+      t.fail("coupling",
+             "mean_direction is defined for the constant law only (one term with power 1); use \"pairwise\"");
     c.coupling = ThrustCoupling::pairwise;
   }
   c.direction_noise = t.number("direction_noise").value_or(c.direction_noise);

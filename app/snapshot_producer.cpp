@@ -15,7 +15,11 @@ namespace ff {
 
 SnapshotProducer::SnapshotProducer(const SimulationSetup& setup, double frame_tu, long long per_frame, long long frames,
                                    std::size_t capacity, const std::vector<ScheduledChange>& schedule)
-    : setup_(setup), sim_(setup), frame_tu_(frame_tu), per_frame_(std::max<long long>(per_frame, 1)), frames_(frames),
+    : setup_(setup),
+      sim_(setup),
+      frame_tu_(frame_tu),
+      per_frame_(std::max<long long>(per_frame, 1)),
+      frames_(frames),
       capacity_(std::max<std::size_t>(capacity, 1)) {
   for (const ScheduledChange& s : schedule) this->schedule(s.index, s.change);
   thread_ = std::thread([this] { produce(); });
@@ -34,13 +38,22 @@ const std::vector<double>& checked_times(const std::vector<double>& t) {
 
 }  // namespace
 
-SnapshotProducer::SnapshotProducer(const SimulationSetup& setup, std::vector<double> frame_times_tu, std::vector<long long> per_frame,
-                                   std::size_t capacity, const std::vector<ScheduledChange>& schedule, bool gated)
-    : setup_(setup), sim_(setup), frame_tu_(0.0), frame_times_tu_(checked_times(frame_times_tu)), per_frame_(1),
-      frames_(static_cast<long long>(frame_times_tu_.size())), gated_(gated), capacity_(std::max<std::size_t>(capacity, 1)) {
-  if (per_frame.size() != frame_times_tu_.size()) throw std::invalid_argument("snapshot producer: one snapshot count per frame");
+SnapshotProducer::SnapshotProducer(const SimulationSetup& setup, std::vector<double> frame_times_tu,
+                                   std::vector<long long> per_frame, std::size_t capacity,
+                                   const std::vector<ScheduledChange>& schedule, bool gated)
+    : setup_(setup),
+      sim_(setup),
+      frame_tu_(0.0),
+      frame_times_tu_(checked_times(frame_times_tu)),
+      per_frame_(1),
+      frames_(static_cast<long long>(frame_times_tu_.size())),
+      gated_(gated),
+      capacity_(std::max<std::size_t>(capacity, 1)) {
+  if (per_frame.size() != frame_times_tu_.size())
+    throw std::invalid_argument("snapshot producer: one snapshot count per frame");
   first_index_.assign(per_frame.size() + 1, 0);
-  for (std::size_t q = 0; q < per_frame.size(); ++q) first_index_[q + 1] = first_index_[q] + std::max<long long>(per_frame[q], 1);
+  for (std::size_t q = 0; q < per_frame.size(); ++q)
+    first_index_[q + 1] = first_index_[q] + std::max<long long>(per_frame[q], 1);
   for (const ScheduledChange& s : schedule) this->schedule(s.index, s.change);
   thread_ = std::thread([this] { produce(); });
 }
@@ -173,7 +186,8 @@ void SnapshotProducer::open_frame(long long q) {
   changed_.notify_all();
 }
 
-void SnapshotProducer::retime(long long from_frame, const std::vector<double>& times, const std::vector<long long>& per_frame) {
+void SnapshotProducer::retime(long long from_frame, const std::vector<double>& times,
+                              const std::vector<long long>& per_frame) {
   std::lock_guard lock(mutex_);
   if (!gated_ || frame_times_tu_.empty() || from_frame < 1 || from_frame - 1 <= opened_)
     throw std::logic_error("snapshot producer: frame " + std::to_string(from_frame) + " can no longer be moved");
@@ -182,11 +196,14 @@ void SnapshotProducer::retime(long long from_frame, const std::vector<double>& t
   const auto from = static_cast<std::size_t>(from_frame);
   for (std::size_t q = from; q < times.size(); ++q)
     if (!std::isfinite(times[q]) || times[q] < (q == from ? frame_times_tu_[q - 1] : times[q - 1]))
-      throw std::invalid_argument("snapshot producer: frame times must be finite and non-decreasing (frame " + std::to_string(q) + ")");
+      throw std::invalid_argument("snapshot producer: frame times must be finite and non-decreasing (frame " +
+                                  std::to_string(q) + ")");
   // The simulation thread reads lattice times under this mutex, and frame from_frame - 1's
   // trail only after that frame is released, so nothing it has used moves.
-  std::copy(times.begin() + static_cast<std::ptrdiff_t>(from), times.end(), frame_times_tu_.begin() + static_cast<std::ptrdiff_t>(from));
-  for (std::size_t q = from - 1; q < per_frame.size(); ++q) first_index_[q + 1] = first_index_[q] + std::max<long long>(per_frame[q], 1);
+  std::copy(times.begin() + static_cast<std::ptrdiff_t>(from), times.end(),
+            frame_times_tu_.begin() + static_cast<std::ptrdiff_t>(from));
+  for (std::size_t q = from - 1; q < per_frame.size(); ++q)
+    first_index_[q + 1] = first_index_[q] + std::max<long long>(per_frame[q], 1);
 }
 
 std::optional<Snapshot> SnapshotProducer::next() {
@@ -210,7 +227,8 @@ void SnapshotProducer::check(const ParameterChange& change) const {
 }
 
 void SnapshotProducer::schedule(long long index, ParameterChange change) {
-  if (index < 0) throw std::invalid_argument("cannot schedule a change at lattice index " + std::to_string(index) + " (< 0)");
+  if (index < 0)
+    throw std::invalid_argument("cannot schedule a change at lattice index " + std::to_string(index) + " (< 0)");
   check(change);
   std::lock_guard lock(mutex_);
   if (index < passed_)

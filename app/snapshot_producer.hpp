@@ -114,7 +114,7 @@ class SnapshotProducer {
   std::condition_variable changed_;
   std::deque<Snapshot> queue_;
   std::multimap<long long, ParameterChange> scheduled_;  // by index; equal keys keep their order
-  long long passed_ = 0;  // indices below this have been applied (or are being applied) already
+  long long passed_ = 0;      // indices below this have been applied (or are being applied) already
   std::exception_ptr error_;  // what stopped the simulation thread, rethrown by next()
   bool done_ = false, stop_ = false;
   RunStatus status_ = RunStatus::ok;

@@ -11,7 +11,8 @@ namespace {
 std::uint64_t feed_double(std::uint64_t h, double x) {
   std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
   std::array<std::uint8_t, 8> bytes{};
-  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<std::uint8_t>(bits >> (8 * i));  // little endian on any host
+  for (std::size_t i = 0; i < bytes.size(); ++i)
+    bytes[i] = static_cast<std::uint8_t>(bits >> (8 * i));  // little endian on any host
   return fnv1a64(h, bytes);
 }
 

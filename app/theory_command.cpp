@@ -99,8 +99,8 @@ TheoryReport compute_report(const TheoryOptions& o) {
     const double omega = theory::theta_angular_frequency_km(o.a_km, o.etilde, terms, factor);
     const double period_tu = theory::theta_period_tu_km(o.a_km, o.etilde, terms, factor);
     report.has_period = true;
-    report.period = {o.a_km,      o.etilde, o.epsilon, o.power, o.thrusters, factor, omega, period_tu,
-                     units::tu_to_days(period_tu)};
+    report.period = {
+        o.a_km, o.etilde, o.epsilon, o.power, o.thrusters, factor, omega, period_tu, units::tu_to_days(period_tu)};
   }
   return report;
 }

@@ -132,7 +132,8 @@ Vec3 Source::vector3(const toml::node& node, std::string_view what) const {
   const toml::array& a = array(node, what);
   if (a.size() != 3) fail(node, std::string(what) + ": expected 3 numbers [x, y, z], got " + std::to_string(a.size()));
   Vec3 v;
-  for (std::size_t k = 0; k < 3; ++k) v[static_cast<Eigen::Index>(k)] = number(a[k], std::string(what) + "[" + std::to_string(k) + "]");
+  for (std::size_t k = 0; k < 3; ++k)
+    v[static_cast<Eigen::Index>(k)] = number(a[k], std::string(what) + "[" + std::to_string(k) + "]");
   return v;
 }
 
@@ -155,13 +156,15 @@ void TableReader::reject_unknown_keys() const {
   }
   if (first_unknown != nullptr) {
     const std::string_view k = first_unknown->str();
-    std::string message = "unknown key '" + std::string(k) + "' " + (name_.empty() ? "at the top level" : "in [" + name_ + "]");
+    std::string message =
+        "unknown key '" + std::string(k) + "' " + (name_.empty() ? "at the top level" : "in [" + name_ + "]");
     const std::string_view suggestion = closest_key(k, valid_keys_);
     if (!suggestion.empty()) {
       message += "; did you mean '" + std::string(suggestion) + "'?";
     } else {
       message += "; valid keys:";
-      for (std::size_t j = 0; j < valid_keys_.size(); ++j) message += (j == 0 ? " " : ", ") + std::string(valid_keys_[j]);
+      for (std::size_t j = 0; j < valid_keys_.size(); ++j)
+        message += (j == 0 ? " " : ", ") + std::string(valid_keys_[j]);
     }
     source_.fail(position_of(*first_unknown), message);
   }

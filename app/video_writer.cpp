@@ -29,7 +29,7 @@ namespace {
 constexpr int kMaxSidePx = 16384;
 constexpr int kMaxThreads = 16;  // libx264 warns that more than 16 threads are not recommended
 // x264_preset_names in x264.h (x264 0.164), fastest first.
-constexpr std::array<std::string_view, 10> kPresets = {"ultrafast", "superfast", "veryfast", "faster", "fast",
+constexpr std::array<std::string_view, 10> kPresets = {"ultrafast", "superfast", "veryfast", "faster",   "fast",
                                                        "medium",    "slow",      "slower",   "veryslow", "placebo"};
 
 std::string av_error_text(int code) {

@@ -46,7 +46,9 @@ void BM_Harmonics36(benchmark::State& state) {
   run(state, ff::SphericalHarmonicGravity(field, 36, 36, ff::EarthRotation(0.0, true)));
 }
 
-void BM_SunMoon(benchmark::State& state) { run(state, ff::ThirdBodyGravity(ff::ThirdBodySet{true, true}, ff::Epoch{})); }
+void BM_SunMoon(benchmark::State& state) {
+  run(state, ff::ThirdBodyGravity(ff::ThirdBodySet{true, true}, ff::Epoch{}));
+}
 
 ff::ThrustConfig mean_direction() {
   ff::ThrustConfig config;

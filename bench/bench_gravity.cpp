@@ -30,7 +30,9 @@ const std::vector<Vec3>& points() {
   static const std::vector<Vec3> list = [] {
     std::vector<Vec3> p;
     std::mt19937_64 engine(42);
-    const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(engine() >> 11) * 0x1.0p-53; };
+    const auto uniform = [&](double lo, double hi) {
+      return lo + (hi - lo) * static_cast<double>(engine() >> 11) * 0x1.0p-53;
+    };
     for (int k = 0; k < 64; ++k) {
       const double r = uniform(1.0, 1.3), sin_lat = uniform(-1.0, 1.0), lon = uniform(-3.14159, 3.14159);
       const double cos_lat = std::sqrt(1.0 - sin_lat * sin_lat);
@@ -69,7 +71,9 @@ void BM_Ours_Formation(benchmark::State& state) {
 // add_acceleration of a formation of range(1) satellites through the kernel range(0)
 // (0 scalar, 4 AVX2, 8 AVX-512F lanes), per satellite: the batched N-satellite force path.
 void BM_Ours_Batch(benchmark::State& state) {
-  const auto lanes = state.range(0) == 8 ? ff::GravityLanes::avx512 : state.range(0) == 4 ? ff::GravityLanes::avx2 : ff::GravityLanes::scalar;
+  const auto lanes = state.range(0) == 8   ? ff::GravityLanes::avx512
+                     : state.range(0) == 4 ? ff::GravityLanes::avx2
+                                           : ff::GravityLanes::scalar;
   if (!ff::SphericalHarmonicGravity::lanes_supported(lanes)) {
     state.SkipWithError("kernel not supported on this processor");
     return;
@@ -133,8 +137,10 @@ void print_agreement() {
     max_du = std::max(max_du, std::abs(ours.potential - v));
     max_u = std::max(max_u, std::abs(v));
   }
-  std::printf("agreement with GeographicLib (EGM96 36x36, %zu points, r = 1.0..1.3): gradient %.2e relative, "
-              "potential %.2e of max |U|\n", points().size(), max_dg, max_du / max_u);
+  std::printf(
+      "agreement with GeographicLib (EGM96 36x36, %zu points, r = 1.0..1.3): gradient %.2e relative, "
+      "potential %.2e of max |U|\n",
+      points().size(), max_dg, max_du / max_u);
   for (const auto lanes : {ff::GravityLanes::avx2, ff::GravityLanes::avx512}) {
     if (!ff::SphericalHarmonicGravity::lanes_supported(lanes)) continue;
     model.set_lanes(lanes);

@@ -43,10 +43,8 @@ Run run(const ForceModel& model, const FormationState& initial, const std::strin
   if (gj_steps_per_rev > 0.0) options.initial_step_tu = period_tu / gj_steps_per_rev;
   const auto start = std::chrono::steady_clock::now();
   std::unique_ptr<Integrator> integrator;
-  if (method == "dop853")
-    integrator = std::make_unique<Dop853>(f, initial, options);
-  else
-    integrator = std::make_unique<GaussJackson8>(f, initial, options);
+  if (method == "dop853") integrator = std::make_unique<Dop853>(f, initial, options);
+  else integrator = std::make_unique<GaussJackson8>(f, initial, options);
   Run result;
   integrator->advance_to(initial.t_tu + revolutions * period_tu, result.state);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -89,7 +87,8 @@ FormationState state_of(const std::vector<KeplerElements>& elements) {
 
 void calibration() {
   std::printf("\n### gauss_jackson8 calibration (two-body, a = 7000 km, e = 0.01)\n\n");
-  std::printf("| steps/rev | evaluations/rev | rel. error after 1 rev | rel. error after 1000 revs |\n|---|---|---|---|\n");
+  std::printf(
+      "| steps/rev | evaluations/rev | rel. error after 1 rev | rel. error after 1000 revs |\n|---|---|---|---|\n");
   const PointMass model;
   const KeplerElements el = leo(7000.0, 0.01);
   const FormationState initial = state_of({el});
@@ -131,7 +130,8 @@ void two_body_table(double a_km, double e) {
 }
 
 void j2_table() {
-  std::printf("\n### J2, two satellites (a = 7000 / 7001 km, e = 0.01, i = 30 deg), %.0f revolutions\n\n", kRevolutions);
+  std::printf("\n### J2, two satellites (a = 7000 / 7001 km, e = 0.01, i = 30 deg), %.0f revolutions\n\n",
+              kRevolutions);
   ForceSum model;
   model.add(std::make_unique<PointMass>());
   model.add(std::make_unique<J2Gravity>());
@@ -142,10 +142,12 @@ void j2_table() {
   const double period = units::two_pi * std::sqrt(el1.a * el1.a * el1.a);
   const Run reference = run(model, initial, "gauss_jackson8", 1e-12, period, kRevolutions, 400.0);
   const Run check = run(model, initial, "dop853", 1e-16, period, kRevolutions);
-  std::printf("Reference: gauss_jackson8 with 400 steps/rev; dop853 at 1e-16 differs from it by %.3g m "
-              "(positions), %.3g m (separation).\n\n",
-              max_position_error_m(check.state, reference.state), separation_error_m(check.state, reference.state));
-  std::printf("| method | tolerance | steps/rev | evaluations/rev | position error (m) | separation error (m) | time (s) |\n");
+  std::printf(
+      "Reference: gauss_jackson8 with 400 steps/rev; dop853 at 1e-16 differs from it by %.3g m "
+      "(positions), %.3g m (separation).\n\n",
+      max_position_error_m(check.state, reference.state), separation_error_m(check.state, reference.state));
+  std::printf(
+      "| method | tolerance | steps/rev | evaluations/rev | position error (m) | separation error (m) | time (s) |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (const std::string method : {"dop853", "gauss_jackson8"})
     for (double tol : {1e-9, 1e-10, 1e-11, 1e-12, 1e-13, 1e-14, 1e-15}) {

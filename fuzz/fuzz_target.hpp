@@ -35,16 +35,16 @@ inline bool register_target(const char* name, TargetFunction f) {
 }  // namespace ff::fuzz
 
 #ifdef FORMFLIGHT_LIBFUZZER
-#define FORMFLIGHT_FUZZ_TARGET(name)                                                     \
-  static void fuzz_one_##name(std::string_view input);                                   \
-  extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {    \
-    fuzz_one_##name(std::string_view(reinterpret_cast<const char*>(data), size));        \
-    return 0;                                                                            \
-  }                                                                                      \
+#define FORMFLIGHT_FUZZ_TARGET(name)                                                  \
+  static void fuzz_one_##name(std::string_view input);                                \
+  extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) { \
+    fuzz_one_##name(std::string_view(reinterpret_cast<const char*>(data), size));     \
+    return 0;                                                                         \
+  }                                                                                   \
   static void fuzz_one_##name(std::string_view input)
 #else
-#define FORMFLIGHT_FUZZ_TARGET(name)                                                              \
-  static void fuzz_one_##name(std::string_view input);                                            \
+#define FORMFLIGHT_FUZZ_TARGET(name)                                                                               \
+  static void fuzz_one_##name(std::string_view input);                                                             \
   [[maybe_unused]] static const bool fuzz_registered_##name = ::ff::fuzz::register_target(#name, fuzz_one_##name); \
   static void fuzz_one_##name(std::string_view input)
 #endif

@@ -14,9 +14,10 @@ SphereGrid make_sphere_grid(int longitudes, int latitudes) {
     for (int i = 0; i <= longitudes; ++i) {
       const double u = static_cast<double>(i) / longitudes;  // 0 at longitude -180 deg
       const double lon = 2.0 * pi * (u - 0.5);
-      grid.vertices.insert(grid.vertices.end(),
-                           {static_cast<float>(std::cos(lat) * std::cos(lon)), static_cast<float>(std::cos(lat) * std::sin(lon)),
-                            static_cast<float>(std::sin(lat)), static_cast<float>(u), static_cast<float>(v)});
+      grid.vertices.insert(
+          grid.vertices.end(),
+          {static_cast<float>(std::cos(lat) * std::cos(lon)), static_cast<float>(std::cos(lat) * std::sin(lon)),
+           static_cast<float>(std::sin(lat)), static_cast<float>(u), static_cast<float>(v)});
     }
   }
   const auto index = [&](int i, int j) { return static_cast<std::uint32_t>(j * (longitudes + 1) + i); };

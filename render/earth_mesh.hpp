@@ -13,7 +13,7 @@
 namespace ff::render {
 
 struct SphereGrid {
-  std::vector<float> vertices;  // x, y, z, u, v per vertex
+  std::vector<float> vertices;         // x, y, z, u, v per vertex
   std::vector<std::uint32_t> indices;  // triangles, counter-clockwise seen from outside
 };
 

@@ -33,7 +33,8 @@ RgbaImage procedural_earth_image(int width, int height) {
       const double ocean[3] = {28.0 * depth, 82.0 * depth, 140.0 * depth};
       const double line[3] = {170.0, 205.0, 235.0};
       std::uint8_t* px = image.rgba.data() + (static_cast<std::size_t>(row) * width + col) * 4;
-      for (int c = 0; c < 3; ++c) px[c] = static_cast<std::uint8_t>(std::lround(ocean[c] + grid * (line[c] - ocean[c])));
+      for (int c = 0; c < 3; ++c)
+        px[c] = static_cast<std::uint8_t>(std::lround(ocean[c] + grid * (line[c] - ocean[c])));
       px[3] = 255;
     }
   }

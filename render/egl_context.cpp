@@ -110,11 +110,11 @@ class EglContext final : public GlContext {
       if (!eglChooseConfig(display_.get(), wanted, &config, 1, &count) || count == 0)
         throw std::runtime_error("egl: no config supports desktop OpenGL");
     }
-    const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                 EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    const EGLint attributes[] = {
+        EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
     context_ = eglCreateContext(display_.get(), config, EGL_NO_CONTEXT, attributes);
-    if (context_ == EGL_NO_CONTEXT)
-      throw std::runtime_error(egl_error_text("eglCreateContext (OpenGL 3.3 core)"));
+    if (context_ == EGL_NO_CONTEXT) throw std::runtime_error(egl_error_text("eglCreateContext (OpenGL 3.3 core)"));
     try {
       make_current();
       initialise(loader);

@@ -53,7 +53,8 @@ struct FrameRenderer::Impl {
         gl(context.gl()),
         settings(settings),
         style(FrameStyle::for_height(settings.height_px)),
-        target(gl, settings.width_px, settings.height_px, std::min(settings.msaa_samples, std::max(1, context.limits().max_samples))),
+        target(gl, settings.width_px, settings.height_px,
+               std::min(settings.msaa_samples, std::max(1, context.limits().max_samples))),
         earth_program(gl, assets.shader_dir, "earth"),
         line_program(gl, assets.shader_dir, "line", ShaderStages::vertex_geometry_fragment),
         marker_program(gl, assets.shader_dir, "marker", ShaderStages::vertex_geometry_fragment),
@@ -124,7 +125,8 @@ struct FrameRenderer::Impl {
     // sag of the mesh's cells (1 - cos(pi / 256) = 7.5e-5 R_E).
     const double pixel_rad = 2.0 * std::tan(0.5 * settings.camera_fov_y_deg * units::deg) / view.height;
     const double limb_distance = std::sqrt(std::max(camera->eye().squaredNorm() - 1.0, 1e-6));
-    gl.Uniform1f(earth_program.uniform("mesh_radius"), static_cast<float>(1.0 + 2.0 * pixel_rad * limb_distance + 1e-4));
+    gl.Uniform1f(earth_program.uniform("mesh_radius"),
+                 static_cast<float>(1.0 + 2.0 * pixel_rad * limb_distance + 1e-4));
     gl.Uniform3f(earth_program.uniform("sun_direction"), static_cast<float>(sun.x()), static_cast<float>(sun.y()),
                  static_cast<float>(sun.z()));
     gl.ActiveTexture(GL_TEXTURE0);
@@ -159,7 +161,8 @@ struct FrameRenderer::Impl {
     }
     lines_3d.draw(line_program, vp, size_of(view), style.trail_px);
     markers_3d.clear();
-    for (std::size_t k = 0; k < current.r.size(); ++k) markers_3d.add(camera->relative(current.r[k]), to_colour(satellite_colour(k)));
+    for (std::size_t k = 0; k < current.r.size(); ++k)
+      markers_3d.add(camera->relative(current.r[k]), to_colour(satellite_colour(k)));
     markers_3d.draw(marker_program, vp, size_of(view), style.marker_px, style.marker_outline_px);
     gl.DepthMask(GL_TRUE);
     gl.Disable(GL_DEPTH_TEST);
@@ -240,9 +243,7 @@ const RenderSettings& checked(GlContext& context, const RenderSettings& settings
 FrameRenderer::FrameRenderer(GlContext& context, const RenderSettings& settings, const RenderAssets& assets)
     : impl_(std::make_unique<Impl>(context, checked(context, settings), assets)) {}
 
-FrameRenderer::~FrameRenderer() {
-  impl_->context.make_current();
-}
+FrameRenderer::~FrameRenderer() { impl_->context.make_current(); }
 
 void FrameRenderer::push(const Snapshot& snapshot) {
   const std::size_t n = snapshot.r.size();
@@ -270,7 +271,8 @@ void FrameRenderer::set_view(const RenderSettings& settings) {
       settings.msaa_samples != m.settings.msaa_samples || settings.camera_fov_y_deg != m.settings.camera_fov_y_deg)
     throw std::invalid_argument("render settings: set_view cannot change the frame size, MSAA or field of view");
   check_settings(settings);
-  const bool new_panel = settings.hill_centre != m.settings.hill_centre || settings.trail_length_tu != m.settings.trail_length_tu;
+  const bool new_panel =
+      settings.hill_centre != m.settings.hill_centre || settings.trail_length_tu != m.settings.trail_length_tu;
   const bool new_trails = settings.trail_length_tu != m.settings.trail_length_tu;
   m.settings = settings;
   m.place_view_and_panel();

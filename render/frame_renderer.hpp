@@ -31,10 +31,10 @@ namespace ff::render {
 
 class FrameRenderer {
  public:
-  // `context` must outlive the renderer. Compiles the shaders (throws std::runtime_error naming a missing or broken shader file),
-  // loads the Earth texture and the font (falling back with a warning) and allocates the
-  // framebuffers. Throws std::invalid_argument for out-of-range settings (naming the setting)
-  // or a frame size the context cannot render.
+  // `context` must outlive the renderer. Compiles the shaders (throws std::runtime_error naming a missing or broken
+  // shader file), loads the Earth texture and the font (falling back with a warning) and allocates the framebuffers.
+  // Throws std::invalid_argument for out-of-range settings (naming the setting) or a frame size the context cannot
+  // render.
   FrameRenderer(GlContext& context, const RenderSettings& settings, const RenderAssets& assets);
   ~FrameRenderer();
   FrameRenderer(const FrameRenderer&) = delete;

@@ -7,10 +7,11 @@
 namespace ff::render {
 
 void GlApi::load(GlProcLoader loader, const char* backend_name) {
-#define FF_GL_LOAD(type, name)                                                                       \
-  name = reinterpret_cast<type>(loader("gl" #name));                                                 \
-  if (name == nullptr)                                                                               \
-    throw std::runtime_error(std::string(backend_name) + ": the OpenGL entry point gl" #name         \
+#define FF_GL_LOAD(type, name)                                   \
+  name = reinterpret_cast<type>(loader("gl" #name));             \
+  if (name == nullptr)                                           \
+    throw std::runtime_error(std::string(backend_name) +         \
+                             ": the OpenGL entry point gl" #name \
                              " is not available (an OpenGL 3.3 core context is required)");
   FF_GL_ENTRY_POINTS(FF_GL_LOAD)
 #undef FF_GL_LOAD

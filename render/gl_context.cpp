@@ -31,9 +31,9 @@ void check_image_size(int width, int height, const GlLimits* limits) {
   const int max_h = std::min(limits->max_renderbuffer_size, limits->max_viewport_height);
   if (width > max_w || height > max_h)
     throw std::invalid_argument("image size " + size + " exceeds this OpenGL context's limit of " +
-                                std::to_string(max_w) + "x" + std::to_string(max_h) +
-                                " (GL_MAX_RENDERBUFFER_SIZE " + std::to_string(limits->max_renderbuffer_size) +
-                                ", GL_MAX_VIEWPORT_DIMS " + std::to_string(limits->max_viewport_width) + "x" +
+                                std::to_string(max_w) + "x" + std::to_string(max_h) + " (GL_MAX_RENDERBUFFER_SIZE " +
+                                std::to_string(limits->max_renderbuffer_size) + ", GL_MAX_VIEWPORT_DIMS " +
+                                std::to_string(limits->max_viewport_width) + "x" +
                                 std::to_string(limits->max_viewport_height) + ")");
 }
 

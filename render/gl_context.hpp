@@ -32,7 +32,7 @@ struct GlLimits {
   int max_renderbuffer_size = 0;  // GL_MAX_RENDERBUFFER_SIZE (pixels)
   int max_viewport_width = 0;     // GL_MAX_VIEWPORT_DIMS
   int max_viewport_height = 0;
-  int max_samples = 0;            // GL_MAX_SAMPLES (MSAA)
+  int max_samples = 0;  // GL_MAX_SAMPLES (MSAA)
 };
 
 // Throws std::invalid_argument when width or height is not positive, or exceeds the limits

@@ -45,8 +45,12 @@ std::vector<Vec3> hill_positions_km(const Snapshot& snapshot, HillCentre centre)
 
 FrameStyle FrameStyle::for_height(int height_px) {
   const float s = static_cast<float>(height_px) / 720.0f;
-  return {std::max(10.0f, std::round(15.0f * s)), std::max(1.0f, 1.25f * s), std::max(1.25f, 2.0f * s),
-          std::max(3.5f, 6.5f * s),              std::max(1.0f, 1.5f * s),  std::max(3.0f, std::round(8.0f * s))};
+  return {std::max(10.0f, std::round(15.0f * s)),
+          std::max(1.0f, 1.25f * s),
+          std::max(1.25f, 2.0f * s),
+          std::max(3.5f, 6.5f * s),
+          std::max(1.0f, 1.5f * s),
+          std::max(3.0f, std::round(8.0f * s))};
 }
 
 void HillPanel::push(const Snapshot& snapshot) {
@@ -95,21 +99,27 @@ void HillPanel::emit(OverlayLayers& layers, const FrameStyle& style, bool opaque
   }
   const float pad = style.pad_px;
   layers.text.add_text(layers.labels, x0 + pad, y0 + 0.5f * pad,
-                       centre_ == HillCentre::satellite1 ? "Hill frame: sat 1" : "Hill frame: barycentre", label_colour);
+                       centre_ == HillCentre::satellite1 ? "Hill frame: sat 1" : "Hill frame: barycentre",
+                       label_colour);
 
   // Grid at the scale-bar length, and the axes through the origin.
   const Eigen::Vector2d origin = to_pixel(Vec3::Zero());
   const double grid_px = grid_km_ / km_per_px_;
   const float px0 = static_cast<float>(plot_.x), py0 = static_cast<float>(plot_.y);
   const float px1 = px0 + static_cast<float>(plot_.width), py1 = py0 + static_cast<float>(plot_.height);
-  const int nx = static_cast<int>(std::ceil(0.5 * plot_.width / grid_px)), ny = static_cast<int>(std::ceil(0.5 * plot_.height / grid_px));
+  const int nx = static_cast<int>(std::ceil(0.5 * plot_.width / grid_px)),
+            ny = static_cast<int>(std::ceil(0.5 * plot_.height / grid_px));
   for (int i = -nx; i <= nx; ++i) {
     const float x = static_cast<float>(origin.x() + i * grid_px);
-    if (x > px0 && x < px1) layers.lines.add_segment({x, py0, 0}, i == 0 ? axis_colour : grid_colour, {x, py1, 0}, i == 0 ? axis_colour : grid_colour);
+    if (x > px0 && x < px1)
+      layers.lines.add_segment({x, py0, 0}, i == 0 ? axis_colour : grid_colour, {x, py1, 0},
+                               i == 0 ? axis_colour : grid_colour);
   }
   for (int j = -ny; j <= ny; ++j) {
     const float y = static_cast<float>(origin.y() + j * grid_px);
-    if (y > py0 && y < py1) layers.lines.add_segment({px0, y, 0}, j == 0 ? axis_colour : grid_colour, {px1, y, 0}, j == 0 ? axis_colour : grid_colour);
+    if (y > py0 && y < py1)
+      layers.lines.add_segment({px0, y, 0}, j == 0 ? axis_colour : grid_colour, {px1, y, 0},
+                               j == 0 ? axis_colour : grid_colour);
   }
   const float line_h = layers.text.line_height_px();
   layers.text.add_text(layers.labels, px1 - 2.0f, static_cast<float>(origin.y()) - line_h - 1.0f,

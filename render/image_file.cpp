@@ -13,8 +13,7 @@ namespace ff::render {
 RgbaImage read_image(const std::filesystem::path& path) {
   int width = 0, height = 0, channels = 0;
   stbi_uc* pixels = stbi_load(path.c_str(), &width, &height, &channels, 4);
-  if (pixels == nullptr)
-    throw std::runtime_error("cannot read image " + path.string() + ": " + stbi_failure_reason());
+  if (pixels == nullptr) throw std::runtime_error("cannot read image " + path.string() + ": " + stbi_failure_reason());
   RgbaImage image{width, height, {}};
   image.rgba.assign(pixels, pixels + static_cast<std::size_t>(width) * height * 4);
   stbi_image_free(pixels);

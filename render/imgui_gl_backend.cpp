@@ -13,10 +13,22 @@ namespace {
 // Column-major orthographic projection of frame pixels (x right, y down from `origin`) to clip space.
 void pixel_projection(const ImVec2& origin, const ImVec2& size, float out[16]) {
   const float l = origin.x, r = origin.x + size.x, t = origin.y, b = origin.y + size.y;
-  const float m[16] = {2.0f / (r - l), 0.0f, 0.0f, 0.0f,  //
-                       0.0f, 2.0f / (t - b), 0.0f, 0.0f,  //
-                       0.0f, 0.0f, -1.0f, 0.0f,           //
-                       (r + l) / (l - r), (t + b) / (b - t), 0.0f, 1.0f};
+  const float m[16] = {2.0f / (r - l),
+                       0.0f,
+                       0.0f,
+                       0.0f,  //
+                       0.0f,
+                       2.0f / (t - b),
+                       0.0f,
+                       0.0f,  //
+                       0.0f,
+                       0.0f,
+                       -1.0f,
+                       0.0f,  //
+                       (r + l) / (l - r),
+                       (t + b) / (b - t),
+                       0.0f,
+                       1.0f};
   std::copy(m, m + 16, out);
 }
 
@@ -41,7 +53,8 @@ ImGuiGlBackend::ImGuiGlBackend(const GlApi& gl, const std::filesystem::path& sha
   gl.EnableVertexAttribArray(1);
   gl.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(ImDrawVert, uv)));
   gl.EnableVertexAttribArray(2);
-  gl.VertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, reinterpret_cast<const void*>(offsetof(ImDrawVert, col)));
+  gl.VertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
+                         reinterpret_cast<const void*>(offsetof(ImDrawVert, col)));
   gl.BindVertexArray(0);
 
   unsigned char* pixels = nullptr;

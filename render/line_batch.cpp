@@ -1,6 +1,5 @@
 #include "render/line_batch.hpp"
 
-
 namespace ff::render {
 namespace {
 

@@ -1,6 +1,5 @@
 #include "render/marker_batch.hpp"
 
-
 namespace ff::render {
 
 void MarkerBatch::add(const glm::vec3& p, const Colour& fill) {

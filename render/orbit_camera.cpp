@@ -15,7 +15,9 @@ constexpr double framing_margin = 1.6;
 // formation that has collapsed, is still seen from a finite distance.
 constexpr double min_extent_re = 0.5 / units::earth_radius_km;
 
-double clamped_elevation_rad(const RenderSettings& s) { return std::clamp(s.camera_elevation_deg, -89.0, 89.0) * units::deg; }
+double clamped_elevation_rad(const RenderSettings& s) {
+  return std::clamp(s.camera_elevation_deg, -89.0, 89.0) * units::deg;
+}
 
 // Distance at which a sphere of radius r fills the smaller half-angle of the view, with margin.
 double fit_distance(double radius, const RenderSettings& s, double aspect) {

@@ -23,9 +23,19 @@ GlProc osmesa_loader(const char* name) { return reinterpret_cast<GlProc>(OSMesaG
 class OsmesaContext final : public GlContext {
  public:
   OsmesaContext(int width, int height) : GlContext(GlBackend::osmesa, width, height) {
-    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
-                              OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                              OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              0,
+                              OSMESA_STENCIL_BITS,
+                              0,
+                              OSMESA_PROFILE,
+                              OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              3,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              3,
+                              0};
     context_.reset(OSMesaCreateContextAttribs(attributes, nullptr));
     if (!context_)
       throw std::runtime_error("osmesa: OSMesaCreateContextAttribs could not create an OpenGL 3.3 core context");

@@ -19,7 +19,9 @@ namespace ff::render {
 namespace {
 
 // 15 px per 720 frame lines, as the renderer's labels, and never below 10 px (legible at 180 lines).
-float overlay_font_px(int height_px) { return std::max(10.0f, std::round(15.0f * static_cast<float>(height_px) / 720.0f)); }
+float overlay_font_px(int height_px) {
+  return std::max(10.0f, std::round(15.0f * static_cast<float>(height_px) / 720.0f));
+}
 
 // Printable ASCII and Latin-1, and the symbols of OverlaySymbols::unicode().
 constexpr ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0394, 0x0394, 0x03B8, 0x03B8, 0x1EBD, 0x1EBD, 0};
@@ -58,7 +60,9 @@ struct ImGuiContextDelete {
 // ImGui's current context is a global: every entry point selects this overlay's.
 class ContextScope {
  public:
-  explicit ContextScope(ImGuiContext* context) : previous_(ImGui::GetCurrentContext()) { ImGui::SetCurrentContext(context); }
+  explicit ContextScope(ImGuiContext* context) : previous_(ImGui::GetCurrentContext()) {
+    ImGui::SetCurrentContext(context);
+  }
   ~ContextScope() { ImGui::SetCurrentContext(previous_); }
   ContextScope(const ContextScope&) = delete;
   ContextScope& operator=(const ContextScope&) = delete;
@@ -71,7 +75,9 @@ class ContextScope {
 
 struct Overlay::Impl {
   Impl(GlContext& context_, const OverlaySettings& settings_, const RenderAssets& assets)
-      : context(context_), settings(settings_), font_px(overlay_font_px(settings_.height_px)),
+      : context(context_),
+        settings(settings_),
+        font_px(overlay_font_px(settings_.height_px)),
         history(settings_.chart_samples) {
     controls.time_scale = settings.time_scale;
     imgui.reset(ImGui::CreateContext());
@@ -103,13 +109,13 @@ struct Overlay::Impl {
 
     ImGui::StyleColorsDark();
     ImGuiStyle& style = ImGui::GetStyle();
-    style.ScaleAllSizes(font_px / 13.0f);  // ImGui's sizes are made for its 13 px font
+    style.ScaleAllSizes(font_px / 13.0f);       // ImGui's sizes are made for its 13 px font
     style.Colors[ImGuiCol_WindowBg].w = 0.78f;  // the scene shows through
 
     context.make_current();
     backend = std::make_unique<ImGuiGlBackend>(context.gl(), assets.shader_dir, *io.Fonts);
-    const bool has_symbols =
-        std::all_of(std::begin(kSymbolCodes), std::end(kSymbolCodes), [font](ImWchar c) { return font->FindGlyphNoFallback(c) != nullptr; });
+    const bool has_symbols = std::all_of(std::begin(kSymbolCodes), std::end(kSymbolCodes),
+                                         [font](ImWchar c) { return font->FindGlyphNoFallback(c) != nullptr; });
     symbols = has_symbols ? OverlaySymbols::unicode() : OverlaySymbols::ascii();
   }
 
@@ -119,37 +125,22 @@ struct Overlay::Impl {
     ImGuiIO& io = ImGui::GetIO();
     for (const InputEvent& e : events) {
       switch (e.kind) {
-        case InputEvent::Kind::mouse_move:
-          io.MousePos = ImVec2(e.x, e.y);
-          break;
-        case InputEvent::Kind::mouse_button:
-          io.MouseDown[static_cast<int>(e.button)] = e.down;
-          break;
+        case InputEvent::Kind::mouse_move: io.MousePos = ImVec2(e.x, e.y); break;
+        case InputEvent::Kind::mouse_button: io.MouseDown[static_cast<int>(e.button)] = e.down; break;
         case InputEvent::Kind::mouse_wheel:
           io.MouseWheel += e.y;
           io.MouseWheelH += e.x;
           break;
         case InputEvent::Kind::key:
           switch (e.key) {
-            case OverlayKey::ctrl:
-              io.KeyCtrl = e.down;
-              break;
-            case OverlayKey::shift:
-              io.KeyShift = e.down;
-              break;
-            case OverlayKey::alt:
-              io.KeyAlt = e.down;
-              break;
-            case OverlayKey::super:
-              io.KeySuper = e.down;
-              break;
-            default:
-              io.KeysDown[static_cast<int>(e.key)] = e.down;
+            case OverlayKey::ctrl: io.KeyCtrl = e.down; break;
+            case OverlayKey::shift: io.KeyShift = e.down; break;
+            case OverlayKey::alt: io.KeyAlt = e.down; break;
+            case OverlayKey::super: io.KeySuper = e.down; break;
+            default: io.KeysDown[static_cast<int>(e.key)] = e.down;
           }
           break;
-        case InputEvent::Kind::text:
-          io.AddInputCharactersUTF8(e.text.c_str());
-          break;
+        case InputEvent::Kind::text: io.AddInputCharactersUTF8(e.text.c_str()); break;
       }
     }
   }
@@ -178,11 +169,13 @@ struct Overlay::Impl {
   // The chapter's caption, centred at the top between the frame's edge and the status window.
   void chapter_caption(const OverlayLayout& layout) {
     const float free_width_px = layout.frame_width_px - layout.panel_width_px - 3.0f * layout.margin_px;
-    ImGui::SetNextWindowPos(ImVec2(layout.margin_px + 0.5f * free_width_px, layout.margin_px), ImGuiCond_Always, ImVec2(0.5f, 0));
+    ImGui::SetNextWindowPos(ImVec2(layout.margin_px + 0.5f * free_width_px, layout.margin_px), ImGuiCond_Always,
+                            ImVec2(0.5f, 0));
     ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(free_width_px, FLT_MAX));
-    constexpr ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings |
-                                       ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing |
-                                       ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoInputs;
+    constexpr ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                       ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize |
+                                       ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
+                                       ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoInputs;
     ImGui::Begin("Chapter", nullptr, flags);
     ImGui::PushTextWrapPos(free_width_px - 2.0f * ImGui::GetStyle().WindowPadding.x);
     ImGui::TextUnformatted(chapter.c_str());

@@ -24,15 +24,39 @@ enum class MouseButton { left = 0, right = 1, middle = 2 };
 
 // The keys ImGui 1.86 knows by name (its ImGuiKey_ list) and the modifiers.
 enum class OverlayKey {
-  tab, left, right, up, down, page_up, page_down, home, end, insert, del, backspace, space, enter,
-  escape, keypad_enter, a, c, v, x, y, z,
-  ctrl, shift, alt, super,
+  tab,
+  left,
+  right,
+  up,
+  down,
+  page_up,
+  page_down,
+  home,
+  end,
+  insert,
+  del,
+  backspace,
+  space,
+  enter,
+  escape,
+  keypad_enter,
+  a,
+  c,
+  v,
+  x,
+  y,
+  z,
+  ctrl,
+  shift,
+  alt,
+  super,
 };
 
 struct InputEvent {
   enum class Kind { mouse_move, mouse_button, mouse_wheel, key, text };
   Kind kind = Kind::mouse_move;
-  float x = 0.0f, y = 0.0f;  // mouse_move: the pointer (pixels); mouse_wheel: x horizontal, y vertical (notches, + = away from the person / right)
+  float x = 0.0f, y = 0.0f;  // mouse_move: the pointer (pixels); mouse_wheel: x horizontal, y vertical (notches, + =
+                             // away from the person / right)
   MouseButton button = MouseButton::left;  // mouse_button
   OverlayKey key = OverlayKey::tab;        // key
   bool down = false;                       // mouse_button, key: pressed (true) or released
@@ -41,7 +65,9 @@ struct InputEvent {
   static InputEvent move(float x_px, float y_px) { return {Kind::mouse_move, x_px, y_px, {}, {}, false, {}}; }
   static InputEvent press(MouseButton b) { return {Kind::mouse_button, 0, 0, b, {}, true, {}}; }
   static InputEvent release(MouseButton b) { return {Kind::mouse_button, 0, 0, b, {}, false, {}}; }
-  static InputEvent wheel(float vertical, float horizontal = 0.0f) { return {Kind::mouse_wheel, horizontal, vertical, {}, {}, false, {}}; }
+  static InputEvent wheel(float vertical, float horizontal = 0.0f) {
+    return {Kind::mouse_wheel, horizontal, vertical, {}, {}, false, {}};
+  }
   static InputEvent key_down(OverlayKey k) { return {Kind::key, 0, 0, {}, k, true, {}}; }
   static InputEvent key_up(OverlayKey k) { return {Kind::key, 0, 0, {}, k, false, {}}; }
   static InputEvent typed(std::string utf8) { return {Kind::text, 0, 0, {}, {}, false, std::move(utf8)}; }

@@ -86,7 +86,8 @@ void row(const char* label, float label_width_px) {
 bool log_slider(const char* id, double& value, double log10_min, double log10_max, const std::string& shown) {
   double x = std::clamp(value > 0.0 ? std::log10(value) : log10_min, log10_min, log10_max);
   // `shown` is the slider's format string: a literal (it has no '%'), so ImGui prints it as is.
-  if (!ImGui::SliderScalar(id, ImGuiDataType_Double, &x, &log10_min, &log10_max, shown.c_str(), ImGuiSliderFlags_NoInput))
+  if (!ImGui::SliderScalar(id, ImGuiDataType_Double, &x, &log10_min, &log10_max, shown.c_str(),
+                           ImGuiSliderFlags_NoInput))
     return false;
   value = as_shown(std::pow(10.0, x));
   return true;
@@ -119,9 +120,12 @@ ParametersInForce ParametersInForce::of(const Snapshot& snapshot) {
 }
 
 bool ParametersInForce::operator==(const ParametersInForce& o) const {
-  const auto same_term = [](const PowerTerm& a, const PowerTerm& b) { return a.power == b.power && a.coefficient == b.coefficient; };
-  return std::equal(terms.begin(), terms.end(), o.terms.begin(), o.terms.end(), same_term) && thrusters == o.thrusters &&
-         coupling == o.coupling && gravity == o.gravity && harmonics_available == o.harmonics_available;
+  const auto same_term = [](const PowerTerm& a, const PowerTerm& b) {
+    return a.power == b.power && a.coefficient == b.coefficient;
+  };
+  return std::equal(terms.begin(), terms.end(), o.terms.begin(), o.terms.end(), same_term) &&
+         thrusters == o.thrusters && coupling == o.coupling && gravity == o.gravity &&
+         harmonics_available == o.harmonics_available;
 }
 
 void show_parameters(const ParametersInForce& parameters, OverlayControls& controls) {
@@ -141,7 +145,8 @@ void show_parameters(const ParametersInForce& parameters, OverlayControls& contr
 
 void status_window(const Snapshot& snapshot, const ThetaHistory& history, const OverlayControls& controls,
                    const OverlaySymbols& symbols, const OverlayLayout& layout, WidgetRects& rects) {
-  ImGui::SetNextWindowPos(ImVec2(layout.frame_width_px - layout.margin_px, layout.margin_px), ImGuiCond_Always, ImVec2(1, 0));
+  ImGui::SetNextWindowPos(ImVec2(layout.frame_width_px - layout.margin_px, layout.margin_px), ImGuiCond_Always,
+                          ImVec2(1, 0));
   ImGui::SetNextWindowSizeConstraints(ImVec2(layout.panel_width_px, 0), ImVec2(layout.panel_width_px, FLT_MAX));
   ImGui::Begin("Status", nullptr, kFixedWindow | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoInputs);
   record_window("Status", rects);
@@ -186,8 +191,8 @@ void status_window(const Snapshot& snapshot, const ThetaHistory& history, const 
       ImGui::PushID(static_cast<int>(p));
       ImGui::PushStyleColor(ImGuiCol_PlotLines, colour_of_satellite(p + 1));
       if (p > 0) ImGui::PushStyleColor(ImGuiCol_FrameBg, IM_COL32(0, 0, 0, 0));
-      ImGui::PlotLines("##theta", history.series_deg(p).data(), static_cast<int>(history.size()), history.offset(), nullptr,
-                       -range_deg, range_deg, size);
+      ImGui::PlotLines("##theta", history.series_deg(p).data(), static_cast<int>(history.size()), history.offset(),
+                       nullptr, -range_deg, range_deg, size);
       ImGui::PopStyleColor(p > 0 ? 2 : 1);
       ImGui::PopID();
       if (p == 0) {
@@ -204,7 +209,8 @@ void status_window(const Snapshot& snapshot, const ThetaHistory& history, const 
 ParameterChange parameter_window(OverlayControls& controls, const OverlaySymbols& symbols, const OverlayLayout& layout,
                                  WidgetRects& rects) {
   ParameterChange change;
-  ImGui::SetNextWindowPos(ImVec2(layout.margin_px, layout.frame_height_px - layout.margin_px), ImGuiCond_Always, ImVec2(0, 1));
+  ImGui::SetNextWindowPos(ImVec2(layout.margin_px, layout.frame_height_px - layout.margin_px), ImGuiCond_Always,
+                          ImVec2(0, 1));
   ImGui::SetNextWindowSizeConstraints(ImVec2(layout.panel_width_px, 0), ImVec2(layout.panel_width_px, FLT_MAX));
   const bool open = ImGui::Begin("Parameters", nullptr, kFixedWindow);
   record_window("Parameters", rects);
@@ -239,7 +245,8 @@ ParameterChange parameter_window(OverlayControls& controls, const OverlaySymbols
     }
     ImGui::EndDisabled();
     rects.record("Power n", last_slider_rect());
-    if (law_edited) change.thrust_terms = std::vector<PowerTerm>{{controls.power, controls.epsilon_sign * controls.epsilon}};
+    if (law_edited)
+      change.thrust_terms = std::vector<PowerTerm>{{controls.power, controls.epsilon_sign * controls.epsilon}};
   } else {
     row("Thrust", label_px);
     ImGui::TextUnformatted(law_text(controls.terms, symbols).c_str());
@@ -273,7 +280,8 @@ ParameterChange parameter_window(OverlayControls& controls, const OverlaySymbols
     for (int i = 0; i < 3; ++i) {
       const auto kind = static_cast<GravityKind>(i);
       const bool available = kind != GravityKind::harmonics || controls.harmonics_available;
-      if (ImGui::Selectable(kGravityNames[i], kind == controls.gravity, available ? 0 : ImGuiSelectableFlags_Disabled) &&
+      if (ImGui::Selectable(kGravityNames[i], kind == controls.gravity,
+                            available ? 0 : ImGuiSelectableFlags_Disabled) &&
           kind != controls.gravity) {
         controls.gravity = kind;
         change.gravity = kind;

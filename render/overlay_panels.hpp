@@ -24,17 +24,17 @@ struct OverlaySymbols {
 // What the parameter controls show: the parameters in force, or a person's edit until the
 // snapshots catch up with it.
 struct OverlayControls {
-  bool single_term = false;       // the law is c Delta^n, so "Epsilon" (and maybe "Power n") are editable
-  bool power_editable = false;    // single term and a coupling that admits any power (pairwise)
-  double epsilon = 0.0;           // |c|
-  double epsilon_sign = 1.0;      // the sign of c, which edits keep
-  double power = 1.0;             // n
-  double power_before_edit = 1.0; // n when the "Power n" slider was grabbed (n = 0 reverts to it)
-  std::vector<PowerTerm> terms;   // the law in force, listed when it is not a single term
-  std::vector<bool> thrusters;    // per satellite
+  bool single_term = false;        // the law is c Delta^n, so "Epsilon" (and maybe "Power n") are editable
+  bool power_editable = false;     // single term and a coupling that admits any power (pairwise)
+  double epsilon = 0.0;            // |c|
+  double epsilon_sign = 1.0;       // the sign of c, which edits keep
+  double power = 1.0;              // n
+  double power_before_edit = 1.0;  // n when the "Power n" slider was grabbed (n = 0 reverts to it)
+  std::vector<PowerTerm> terms;    // the law in force, listed when it is not a single term
+  std::vector<bool> thrusters;     // per satellite
   GravityKind gravity = GravityKind::j2;
   bool harmonics_available = false;
-  double time_scale = 1.0;        // simulated seconds per second (UI state only)
+  double time_scale = 1.0;  // simulated seconds per second (UI state only)
 };
 
 // The parameters in force of a snapshot (an empty has_thruster means every satellite has one).

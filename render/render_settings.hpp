@@ -16,7 +16,7 @@ enum class HillCentre { satellite1, barycentre };
 enum class CameraTarget { formation, earth };
 
 struct RenderSettings {
-  int width_px = 1280;   // frame size; checked against the GL context's limits
+  int width_px = 1280;  // frame size; checked against the GL context's limits
   int height_px = 720;
   HillLayout hill_layout = HillLayout::inset;
   HillCentre hill_centre = HillCentre::satellite1;

@@ -19,10 +19,8 @@ double nice_length_at_most(double max_length) {
 
 std::string format_km(double km) {
   char text[48];
-  if (km >= 1.0)
-    std::snprintf(text, sizeof text, "%.0f km", km);
-  else
-    std::snprintf(text, sizeof text, "%.3g km", km);
+  if (km >= 1.0) std::snprintf(text, sizeof text, "%.0f km", km);
+  else std::snprintf(text, sizeof text, "%.3g km", km);
   return text;
 }
 

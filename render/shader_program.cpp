@@ -48,7 +48,8 @@ ShaderProgram::ShaderProgram(const GlApi& gl, const std::filesystem::path& shade
     const char* suffix;
   };
   std::vector<Stage> wanted = {{GL_VERTEX_SHADER, ".vert"}, {GL_FRAGMENT_SHADER, ".frag"}};
-  if (stages == ShaderStages::vertex_geometry_fragment) wanted.insert(wanted.begin() + 1, {GL_GEOMETRY_SHADER, ".geom"});
+  if (stages == ShaderStages::vertex_geometry_fragment)
+    wanted.insert(wanted.begin() + 1, {GL_GEOMETRY_SHADER, ".geom"});
   std::vector<GLuint> shaders;
   const auto delete_shaders = [&] {
     for (GLuint s : shaders) gl.DeleteShader(s);

@@ -109,7 +109,8 @@ TextRenderer::TextRenderer(const GlApi& gl, const std::filesystem::path& font, f
       glyphs_.push_back({code, q.x0, q.y0, q.x1, q.y1, q.s0, q.t0, q.s1, q.t1, pen_x});
     };
     for (int i = 0; i < ascii_count; ++i) add(ascii.data(), i, static_cast<char32_t>(first_ascii + i));
-    for (std::size_t i = 0; i < extra.size(); ++i) add(symbols.data(), static_cast<int>(i), static_cast<char32_t>(extra[i]));
+    for (std::size_t i = 0; i < extra.size(); ++i)
+      add(symbols.data(), static_cast<int>(i), static_cast<char32_t>(extra[i]));
     std::sort(glyphs_.begin(), glyphs_.end(), [](const Glyph& a, const Glyph& b) { return a.code < b.code; });
     if (!packed) warning_ = "font " + font.string() + ": some symbols did not fit the glyph atlas";
     return;
@@ -119,8 +120,8 @@ TextRenderer::TextRenderer(const GlApi& gl, const std::filesystem::path& font, f
 TextRenderer::~TextRenderer() { gl_.DeleteTextures(1, &texture_); }
 
 const TextRenderer::Glyph* TextRenderer::find(char32_t code) const {
-  const auto it = std::lower_bound(glyphs_.begin(), glyphs_.end(), code,
-                                   [](const Glyph& g, char32_t c) { return g.code < c; });
+  const auto it =
+      std::lower_bound(glyphs_.begin(), glyphs_.end(), code, [](const Glyph& g, char32_t c) { return g.code < c; });
   if (it != glyphs_.end() && it->code == code) return &*it;
   return code == U'?' ? nullptr : find(U'?');
 }
@@ -143,8 +144,8 @@ void TextRenderer::add_text(OverlayBatch& batch, float x, float y_top, std::stri
     const Glyph* g = find(c);
     if (g == nullptr) continue;
     if (g->x1 > g->x0)
-      batch.add_quad({pen + g->x0, baseline + g->y0}, {pen + g->x1, baseline + g->y1}, {g->u0, g->v0},
-                     {g->u1, g->v1}, colour);
+      batch.add_quad({pen + g->x0, baseline + g->y0}, {pen + g->x1, baseline + g->y1}, {g->u0, g->v0}, {g->u1, g->v1},
+                     colour);
     pen += g->advance;
   }
 }

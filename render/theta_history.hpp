@@ -17,7 +17,7 @@ class ThetaHistory {
   void push(const Snapshot& snapshot);
 
   std::size_t pairs() const { return series_.size(); }
-  std::size_t size() const { return size_; }          // samples held, <= capacity
+  std::size_t size() const { return size_; }  // samples held, <= capacity
   std::size_t capacity() const { return capacity_; }
   // Pair p's samples in ring order; the oldest is at offset() (ImGui::PlotLines' values_offset).
   const std::vector<float>& series_deg(std::size_t pair) const { return series_[pair]; }

@@ -13,10 +13,8 @@ TrailBuffer::TrailBuffer(double length_tu, std::size_t max_samples)
 void TrailBuffer::push(double t_tu, const Vec3& p) {
   if (!samples_.empty() && t_tu < samples_.back().t_tu) samples_.clear();
   // The newest sample moves with the point until it is a full spacing past the one before it.
-  if (samples_.size() >= 2 && t_tu - samples_[samples_.size() - 2].t_tu < spacing_tu_)
-    samples_.back() = {t_tu, p};
-  else
-    samples_.push_back({t_tu, p});
+  if (samples_.size() >= 2 && t_tu - samples_[samples_.size() - 2].t_tu < spacing_tu_) samples_.back() = {t_tu, p};
+  else samples_.push_back({t_tu, p});
   while (samples_.size() > 1 && t_tu - samples_.front().t_tu > length_tu_) samples_.pop_front();
 }
 

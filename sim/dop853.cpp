@@ -55,7 +55,8 @@ std::string Dop853::description() const {
 }
 
 void Dop853::restart(const FormationState& s) {
-  if (s.r.size() != n_ || s.v.size() != n_) throw std::invalid_argument("dop853: restart with a different number of satellites");
+  if (s.r.size() != n_ || s.v.size() != n_)
+    throw std::invalid_argument("dop853: restart with a different number of satellites");
   r_ = s.r;
   v_ = s.v;
   t_ = CompensatedTime(s.t_tu);
@@ -132,7 +133,8 @@ RunStatus Dop853::take_step() {
   for (;;) {
     const double h = h_;
     // A step below min_step_tu, or one that no longer changes t (Hairer's test), has collapsed.
-    if (!(h >= options_.min_step_tu) || 0.1 * h <= std::abs(t_.value()) * kUnitRoundoff) return RunStatus::step_collapse;
+    if (!(h >= options_.min_step_tu) || 0.1 * h <= std::abs(t_.value()) * kUnitRoundoff)
+      return RunStatus::step_collapse;
     for (int s = 1; s < tab::kStages; ++s) compute_stage(s, r_, v_, h, t_);
     double err5 = 0.0, err3 = 0.0;
     for (std::size_t k = 0; k < n_; ++k) {

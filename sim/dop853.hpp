@@ -66,23 +66,23 @@ class Dop853 final : public Integrator {
   IntegratorOptions options_;
   std::size_t n_;  // satellites
 
-  Vectors r_, v_;                        // solution at t_ (end of the last accepted step)
-  Vectors r_old_, v_old_;                // solution at the start of the last accepted step
-  Vectors r_new_, v_new_;                // candidate of the step being attempted
+  Vectors r_, v_;          // solution at t_ (end of the last accepted step)
+  Vectors r_old_, v_old_;  // solution at the start of the last accepted step
+  Vectors r_new_, v_new_;  // candidate of the step being attempted
   Vectors r_stage_;
-  std::vector<Vectors> dv_;              // dV_s for the 16 stages (relative to the step's base v)
-  std::vector<Vectors> acc_;             // A_s for the 16 stages
-  std::vector<Vectors> cont_r_, cont_v_; // 8 coefficient vectors of the dense output each
+  std::vector<Vectors> dv_;               // dV_s for the 16 stages (relative to the step's base v)
+  std::vector<Vectors> acc_;              // A_s for the 16 stages
+  std::vector<Vectors> cont_r_, cont_v_;  // 8 coefficient vectors of the dense output each
 
   CompensatedTime t_;
-  CompensatedTime t_old_;     // start of the last accepted step
-  double h_last_ = 0.0;       // size of the last accepted step
-  double h_ = 0.0;            // next step to try
-  double err_old_ = 1e-4;     // previous accepted error (PI control)
-  double last_request_tu_;    // time of the previous advance_to
-  bool reject_ = false;       // the previous attempt was rejected
-  bool fsal_pending_ = false; // stage 12 holds f(t_, r_) and becomes stage 0 of the next step
-  bool dense_ready_ = false;  // cont_ is valid for the last accepted step
+  CompensatedTime t_old_;      // start of the last accepted step
+  double h_last_ = 0.0;        // size of the last accepted step
+  double h_ = 0.0;             // next step to try
+  double err_old_ = 1e-4;      // previous accepted error (PI control)
+  double last_request_tu_;     // time of the previous advance_to
+  bool reject_ = false;        // the previous attempt was rejected
+  bool fsal_pending_ = false;  // stage 12 holds f(t_, r_) and becomes stage 0 of the next step
+  bool dense_ready_ = false;   // cont_ is valid for the last accepted step
   RunStatus status_ = RunStatus::ok;
   std::uint64_t accepted_steps_ = 0;
   std::uint64_t rejected_steps_ = 0;

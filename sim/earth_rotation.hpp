@@ -29,7 +29,9 @@ class EarthRotation {
 
   // eta at t_tu time units after the epoch, radians (not reduced to [0, 2 pi): the caller's
   // cos/sin handle any range; after 1e5 tu eta is ~6e3 rad, whose rounding is ~1e-12 rad).
-  double angle_rad(double t_tu) const { return rotating_ ? eta0_rad_ + units::earth_rotation_rad_tu * t_tu : eta0_rad_; }
+  double angle_rad(double t_tu) const {
+    return rotating_ ? eta0_rad_ + units::earth_rotation_rad_tu * t_tu : eta0_rad_;
+  }
   double eta0_rad() const { return eta0_rad_; }
   bool rotating() const { return rotating_; }
 

@@ -52,8 +52,7 @@ ChebyshevEphemeris::ChebyshevEphemeris(Body body, const Epoch& epoch)
   int month = 0;
   int day = 0;
   double day_fraction = 0.0;
-  if (eraJd2cal(epoch.jd1_tt, epoch.jd2_tt, &year, &month, &day, &day_fraction) != 0 || year < 1900 ||
-      year > 2100) {
+  if (eraJd2cal(epoch.jd1_tt, epoch.jd2_tt, &year, &month, &day, &day_fraction) != 0 || year < 1900 || year > 2100) {
     throw std::invalid_argument("ephemeris epoch JD(TT) " + std::to_string(epoch.jd1_tt + epoch.jd2_tt) +
                                 " is outside 1900-2100, the range over which ERFA states the accuracy of "
                                 "its Sun and Moon positions");

@@ -87,22 +87,15 @@ Epoch parse_epoch(std::string_view iso) {
   double fraction = 0.0;
   const int status = eraDtf2d("TT", year, month, day, hour, minute, second, &jd_day, &fraction);
   switch (status) {
-    case 0:
-      break;
-    case -1:
-      reject(iso, "year " + std::to_string(year) + " is out of range");
-    case -2:
-      reject(iso, "month " + std::string(iso.substr(5, 2)) + " is out of range 01..12");
+    case 0: break;
+    case -1: reject(iso, "year " + std::to_string(year) + " is out of range");
+    case -2: reject(iso, "month " + std::string(iso.substr(5, 2)) + " is out of range 01..12");
     case -3:
       reject(iso, "day " + std::string(iso.substr(8, 2)) + " does not exist in " + std::string(iso.substr(0, 7)));
-    case -4:
-      reject(iso, "hour " + std::string(iso.substr(11, 2)) + " is out of range 00..23");
-    case -5:
-      reject(iso, "minute " + std::string(iso.substr(14, 2)) + " is out of range 00..59");
-    case 2:
-      reject(iso, "second " + std::string(iso.substr(17)) + " is out of range [0, 60): TT has no leap seconds");
-    default:
-      reject(iso, "rejected by eraDtf2d (status " + std::to_string(status) + ")");
+    case -4: reject(iso, "hour " + std::string(iso.substr(11, 2)) + " is out of range 00..23");
+    case -5: reject(iso, "minute " + std::string(iso.substr(14, 2)) + " is out of range 00..59");
+    case 2: reject(iso, "second " + std::string(iso.substr(17)) + " is out of range [0, 60): TT has no leap seconds");
+    default: reject(iso, "rejected by eraDtf2d (status " + std::to_string(status) + ")");
   }
   // eraDtf2d returns the day's 0h and the fraction of the day; move any whole days that an
   // ERFA version might leave in the second part into the first (exact: integers).
@@ -126,8 +119,8 @@ std::string format_epoch(const Epoch& epoch, int decimals) {
   if (decimals == 0) {
     std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02d:%02d", year, month, day, hmsf[0], hmsf[1], hmsf[2]);
   } else {
-    std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02d:%02d.%0*d", year, month, day, hmsf[0], hmsf[1],
-                  hmsf[2], decimals, hmsf[3]);
+    std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02d:%02d.%0*d", year, month, day, hmsf[0], hmsf[1], hmsf[2],
+                  decimals, hmsf[3]);
   }
   return text;
 }

@@ -11,15 +11,13 @@
 
 namespace ff {
 
-std::unique_ptr<ForceSum> build_forces(const GravityConfig& gravity, const ThrustConfig& thrust, std::size_t satellites) {
+std::unique_ptr<ForceSum> build_forces(const GravityConfig& gravity, const ThrustConfig& thrust,
+                                       std::size_t satellites) {
   auto forces = std::make_unique<ForceSum>();
   forces->add(std::make_unique<PointMass>());
   switch (gravity.kind) {
-    case GravityKind::point:
-      break;
-    case GravityKind::j2:
-      forces->add(std::make_unique<J2Gravity>());
-      break;
+    case GravityKind::point: break;
+    case GravityKind::j2: forces->add(std::make_unique<J2Gravity>()); break;
     case GravityKind::harmonics: {
       const GravityField field = read_gfc(gravity.field_path, gravity.degree);
       forces->add(std::make_unique<SphericalHarmonicGravity>(field, gravity.degree, gravity.order,

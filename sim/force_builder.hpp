@@ -11,6 +11,7 @@ namespace ff {
 // Earth point mass (mu = 1), then J2 or the spherical-harmonic field, then the Sun and Moon,
 // then the thrusters (when thrust.terms is not empty). Throws std::invalid_argument or
 // GfcError (a bad field file) for descriptions that cannot be built.
-std::unique_ptr<ForceSum> build_forces(const GravityConfig& gravity, const ThrustConfig& thrust, std::size_t satellites);
+std::unique_ptr<ForceSum> build_forces(const GravityConfig& gravity, const ThrustConfig& thrust,
+                                       std::size_t satellites);
 
 }  // namespace ff

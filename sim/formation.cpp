@@ -24,7 +24,8 @@ void require_orbit_above_surface(const KeplerElements& el, const std::string& wh
       !std::isfinite(el.argp_rad) || !std::isfinite(el.mean_anomaly_rad)) {
     throw std::invalid_argument(what + ": an element is not finite");
   }
-  if (!(el.e >= 0.0 && el.e < 1.0)) throw std::invalid_argument(what + ": eccentricity " + number(el.e) + " is outside [0, 1)");
+  if (!(el.e >= 0.0 && el.e < 1.0))
+    throw std::invalid_argument(what + ": eccentricity " + number(el.e) + " is outside [0, 1)");
   const double perigee = el.a * (1.0 - el.e);
   if (!(perigee > 1.0)) {
     throw std::invalid_argument(what + ": perigee a (1 - e) = " + number(units::re_to_km(perigee)) +
@@ -61,8 +62,9 @@ FormationState build_formation(const FormationRecipe& recipe, const std::vector<
   elements.reserve(n);
   for (std::size_t k = 0; k < n; ++k) {
     elements.push_back(recipe_elements(recipe, k));
-    require_orbit_above_surface(elements.back(), "formation: satellite " + std::to_string(k + 1) + " of the recipe (a = " +
-                                                     number(units::re_to_km(elements.back().a)) + " km)");
+    require_orbit_above_surface(elements.back(),
+                                "formation: satellite " + std::to_string(k + 1) +
+                                    " of the recipe (a = " + number(units::re_to_km(elements.back().a)) + " km)");
   }
 
   std::vector<const SatelliteOverride*> replacement(n, nullptr);

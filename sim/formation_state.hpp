@@ -10,9 +10,9 @@
 namespace ff {
 
 struct FormationState {
-  double t_tu = 0.0;       // time since the scenario epoch (TT)
-  std::vector<Vec3> r;     // r[k]: position of satellite k (R_E)
-  std::vector<Vec3> v;     // v[k]: velocity of satellite k (R_E / tu)
+  double t_tu = 0.0;    // time since the scenario epoch (TT)
+  std::vector<Vec3> r;  // r[k]: position of satellite k (R_E)
+  std::vector<Vec3> v;  // v[k]: velocity of satellite k (R_E / tu)
 
   std::size_t size() const { return r.size(); }
 };

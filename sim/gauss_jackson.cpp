@@ -32,8 +32,9 @@ constexpr double kResolvedSteps = 4.0;
 // which is the degree of (sigma - tau) L_m(tau) in the interpolation integrals.
 constexpr std::array<double, 5> kGaussNodes = {0.0, -0.5384693101056830910363144, 0.5384693101056830910363144,
                                                -0.9061798459386639927976269, 0.9061798459386639927976269};
-constexpr std::array<double, 5> kGaussWeights = {128.0 / 225.0, 0.4786286704993664680412915, 0.4786286704993664680412915,
-                                                 0.2369268850561890875142640, 0.2369268850561890875142640};
+constexpr std::array<double, 5> kGaussWeights = {128.0 / 225.0, 0.4786286704993664680412915,
+                                                 0.4786286704993664680412915, 0.2369268850561890875142640,
+                                                 0.2369268850561890875142640};
 
 // hi + lo += x without losing the rounding error of hi + x (Knuth's two-sum, exact).
 void two_sum_add(Vec3& hi, Vec3& lo, const Vec3& x) {
@@ -84,7 +85,9 @@ double GaussJackson8::automatic_step_tu(const FormationState& s, double toleranc
   // N fixed: x10 at e = 0.05, x40 at 0.1, x600 at 0.3, x3000 at 0.5 relative to e = 0.01);
   // the factor (1 + 2 e^0.6), normalised to the calibration orbit e = 0.01, compensates that
   // to within a factor ~2 for e <= 0.5 (fitted to those measurements).
-  const auto eccentricity_factor = [](double e) { return (1.0 + 2.0 * std::pow(e, 0.6)) / (1.0 + 2.0 * std::pow(0.01, 0.6)); };
+  const auto eccentricity_factor = [](double e) {
+    return (1.0 + 2.0 * std::pow(e, 0.6)) / (1.0 + 2.0 * std::pow(0.01, 0.6));
+  };
   double h_min = std::numeric_limits<double>::infinity();
   const double n = steps_per_revolution(tolerance);
   for (std::size_t k = 0; k < s.r.size(); ++k) {
@@ -227,8 +230,8 @@ RunStatus GaussJackson8::start_up() {
       };
       Vec3 s1 = s1_0, s2 = s2_0;
       for (int j = 1; j <= kHalf; ++j) {
-        s2 += s1;                 // S2_j = S2_{j-1} + S1_{j-1}
-        s1 += a_[slot(j)][k];     // S1_j = S1_{j-1} + f_j
+        s2 += s1;              // S2_j = S2_{j-1} + S1_{j-1}
+        s1 += a_[slot(j)][k];  // S1_j = S1_{j-1} + f_j
         correct_node(j, s1, s2);
       }
       s1_[k] = s1;
@@ -427,10 +430,8 @@ RunStatus GaussJackson8::advance_to(double t_tu, FormationState& out) {
     status_ = step();
   }
   if (status_ != RunStatus::ok) {
-    if (newest_ < 0)
-      out = start_;
-    else
-      write_node(newest_, out);
+    if (newest_ < 0) out = start_;
+    else write_node(newest_, out);
     return status_;
   }
   // The node that ends the grid interval containing t_tu (t_{j-1} < t_tu <= t_j); j < newest_
@@ -486,12 +487,11 @@ void GaussJackson8::load(StateReader& in) {
   bridge_->load(in);
   bridging_ = in.flag();
   bridge_node_ = in.i64();
-  if (in.flag())
-    in.state(bridge_state_, n_sat_);
-  else
-    bridge_state_ = FormationState{};
+  if (in.flag()) in.state(bridge_state_, n_sat_);
+  else bridge_state_ = FormationState{};
   const std::int64_t resolved = in.i64();
-  if (resolved < 0 || resolved > std::numeric_limits<int>::max()) throw StateFormatError("checkpoint: bad gauss_jackson8 bridge counter");
+  if (resolved < 0 || resolved > std::numeric_limits<int>::max())
+    throw StateFormatError("checkpoint: bad gauss_jackson8 bridge counter");
   resolved_nodes_ = static_cast<int>(resolved);
   bridges_ = in.u64();
   last_request_tu_ = in.f64();

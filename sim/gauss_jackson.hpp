@@ -119,14 +119,14 @@ class GaussJackson8 final : public Integrator {
   Acceleration reversed_f_{reversed_};
   std::unique_ptr<Dop853> forward_starter_, backward_starter_;
 
-  FormationState start_;       // the state the grid starts from (node 0)
+  FormationState start_;  // the state the grid starts from (node 0)
   double t_start_ = 0.0;
   double h_ = 0.0;
   // The sampling lattice: node j = q * nodes_per_sample_ + i is at
   // t_start + q * samples_per_node_ * lattice_tu_ + i * h_ (lattice_tu_ = h_ without sampling).
   double lattice_tu_ = 0.0;
   std::int64_t nodes_per_sample_ = 1, samples_per_node_ = 1;
-  std::int64_t newest_ = -1;   // index of the newest node (-1: start-up not done yet)
+  std::int64_t newest_ = -1;                 // index of the newest node (-1: start-up not done yet)
   static constexpr int kHalf = kPoints / 2;  // the start-up window is -kHalf..kHalf
   // Ring buffers over the last 9 nodes: slot(j) holds node j.
   std::array<std::vector<Vec3>, kPoints> r_, v_, a_;

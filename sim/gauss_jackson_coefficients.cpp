@@ -4,7 +4,7 @@ namespace ff::gauss_jackson {
 
 namespace {
 
-using Real = long double;  // 64-bit mantissa: the weights come out correctly rounded to double
+using Real = long double;            // 64-bit mantissa: the weights come out correctly rounded to double
 constexpr int kTerms = kPoints + 2;  // G is needed up to z^10 for H up to z^8
 using Series = std::array<Real, kTerms>;
 

@@ -18,7 +18,6 @@ namespace {
 // reach about 5540, and a corrupted max_degree must not turn into a multi-gigabyte allocation.
 constexpr int kMaxSupportedDegree = 20000;
 
-
 struct Token {
   std::string_view text;
   int column = 0;  // 1-based
@@ -53,7 +52,8 @@ std::optional<double> parse_double(std::string_view text) {
   // Only digits, sign, point and exponent: from_chars would also accept "inf" and "nan".
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char ch = buffer[i];
-    if (!((ch >= '0' && ch <= '9') || ch == '.' || ch == '-' || ch == '+' || ch == 'e' || ch == 'E')) return std::nullopt;
+    if (!((ch >= '0' && ch <= '9') || ch == '.' || ch == '-' || ch == '+' || ch == 'e' || ch == 'E'))
+      return std::nullopt;
   }
   double value = 0.0;
   const char* end = buffer.data() + text.size();
@@ -77,7 +77,8 @@ struct Line {
 
 class GfcParser {
  public:
-  GfcParser(std::string path, std::string text, int degree) : path_(std::move(path)), text_(std::move(text)), degree_(degree) {
+  GfcParser(std::string path, std::string text, int degree)
+      : path_(std::move(path)), text_(std::move(text)), degree_(degree) {
     split_lines();
   }
 
@@ -145,17 +146,22 @@ class GfcParser {
   }
 
   const Token& value_of(const Line& line, const std::vector<Token>& tokens) const {
-    if (tokens.size() < 2) fail(line.number, static_cast<int>(line.text.size()) + 1, "missing value for '" + std::string(tokens[0].text) + "'");
+    if (tokens.size() < 2)
+      fail(line.number, static_cast<int>(line.text.size()) + 1,
+           "missing value for '" + std::string(tokens[0].text) + "'");
     return tokens[1];
   }
 
   void header_line(const Line& line, const std::vector<Token>& tokens) {
-    static constexpr std::array<std::string_view, 9> keys = {"product_type", "modelname", "earth_gravity_constant", "radius",
-                                                              "max_degree", "errors", "norm", "tide_system", "format"};
-    const auto key = std::find_if(keys.begin(), keys.end(), [&](std::string_view k) { return iequals(k, tokens[0].text); });
+    static constexpr std::array<std::string_view, 9> keys = {"product_type", "modelname",   "earth_gravity_constant",
+                                                             "radius",       "max_degree",  "errors",
+                                                             "norm",         "tide_system", "format"};
+    const auto key =
+        std::find_if(keys.begin(), keys.end(), [&](std::string_view k) { return iequals(k, tokens[0].text); });
     if (key == keys.end()) return;  // free text inside the header
     const std::size_t key_index = static_cast<std::size_t>(key - keys.begin());
-    if (seen_key_[key_index]) fail_at(line, tokens[0], "duplicate header keyword '" + std::string(tokens[0].text) + "'");
+    if (seen_key_[key_index])
+      fail_at(line, tokens[0], "duplicate header keyword '" + std::string(tokens[0].text) + "'");
     seen_key_[key_index] = true;
     const std::string_view name = *key;
     if (name == "modelname") {  // the rest of the line, which may contain blanks
@@ -168,7 +174,8 @@ class GfcParser {
     }
     const Token& value = value_of(line, tokens);
     if (name == "product_type") {
-      if (!iequals(value.text, "gravity_field")) fail_at(line, value, "product_type '" + std::string(value.text) + "' is not gravity_field");
+      if (!iequals(value.text, "gravity_field"))
+        fail_at(line, value, "product_type '" + std::string(value.text) + "' is not gravity_field");
     } else if (name == "earth_gravity_constant" || name == "radius") {
       const auto number = parse_double(value.text);
       if (!number) fail_at(line, value, "malformed number '" + std::string(value.text) + "'");
@@ -178,7 +185,8 @@ class GfcParser {
       const auto number = parse_int(value.text);
       if (!number) fail_at(line, value, "malformed integer '" + std::string(value.text) + "'");
       if (*number < 0 || *number > kMaxSupportedDegree)
-        fail_at(line, value, "max_degree " + std::to_string(*number) + " out of range 0.." + std::to_string(kMaxSupportedDegree));
+        fail_at(line, value,
+                "max_degree " + std::to_string(*number) + " out of range 0.." + std::to_string(kMaxSupportedDegree));
       field_.max_degree = *number;
       max_degree_line_ = line.number;
       max_degree_column_ = value.column;
@@ -203,7 +211,8 @@ class GfcParser {
 
   void finish_header(const Line& line, const Token& end_token) {
     const auto require = [&](std::size_t key_index, const char* key) {
-      if (!seen_key_[key_index]) fail_at(line, end_token, std::string("missing header keyword '") + key + "' before end_of_head");
+      if (!seen_key_[key_index])
+        fail_at(line, end_token, std::string("missing header keyword '") + key + "' before end_of_head");
     };
     require(2, "earth_gravity_constant");
     require(3, "radius");
@@ -211,7 +220,8 @@ class GfcParser {
     file_max_degree_ = field_.max_degree;
     if (degree_ > file_max_degree_)
       fail(max_degree_line_, max_degree_column_,
-           "requested degree " + std::to_string(degree_) + " exceeds the field's max_degree " + std::to_string(file_max_degree_));
+           "requested degree " + std::to_string(degree_) + " exceeds the field's max_degree " +
+               std::to_string(file_max_degree_));
     // Before allocating for max_degree: a file too short to hold its rows is refused, so that a
     // small damaged file cannot demand gigabytes (degree 20000 needs 2e8 coefficients). The
     // shortest data line is "gfc n m C S" with one-digit fields: 11 characters.
@@ -220,7 +230,8 @@ class GfcParser {
     if (file_max_degree_ >= 2 && rows > text_.size() / kShortestDataLine)
       fail(max_degree_line_, max_degree_column_,
            "max_degree " + std::to_string(file_max_degree_) + " needs " + std::to_string(rows) +
-               " coefficient lines, more than this file of " + std::to_string(text_.size()) + " bytes can hold (truncated?)");
+               " coefficient lines, more than this file of " + std::to_string(text_.size()) +
+               " bytes can hold (truncated?)");
     kept_degree_ = degree_ >= 0 ? degree_ : file_max_degree_;
     field_.max_degree = kept_degree_;
     field_.c.assign(GravityField::size_for_degree(kept_degree_), 0.0);
@@ -237,8 +248,10 @@ class GfcParser {
       split(line.text, tokens);
       if (tokens.empty()) continue;
       const Token& key = tokens[0];
-      if (std::any_of(time_variable.begin(), time_variable.end(), [&](std::string_view k) { return iequals(k, key.text); }))
-        fail_at(line, key, "time-variable coefficients ('" + std::string(key.text) + "') are not supported: static fields only");
+      if (std::any_of(time_variable.begin(), time_variable.end(),
+                      [&](std::string_view k) { return iequals(k, key.text); }))
+        fail_at(line, key,
+                "time-variable coefficients ('" + std::string(key.text) + "') are not supported: static fields only");
       if (!iequals(key.text, "gfc")) fail_at(line, key, "unknown data keyword '" + std::string(key.text) + "'");
       coefficient_line(line, tokens, i + 1 == lines_.size());
     }
@@ -253,14 +266,17 @@ class GfcParser {
            "expected " + std::to_string(expected) + " columns, found " + std::to_string(tokens.size()));
     }
     if (sigma_columns_ >= 0 && tokens.size() > expected)
-      fail_at(line, tokens[expected], "unexpected column " + std::to_string(expected + 1) + " (errors declares " +
-                                          std::to_string(sigma_columns_) + " sigma columns)");
+      fail_at(line, tokens[expected],
+              "unexpected column " + std::to_string(expected + 1) + " (errors declares " +
+                  std::to_string(sigma_columns_) + " sigma columns)");
     const auto n = parse_int(tokens[1].text);
     if (!n) fail_at(line, tokens[1], "malformed degree '" + std::string(tokens[1].text) + "'");
     const auto m = parse_int(tokens[2].text);
     if (!m) fail_at(line, tokens[2], "malformed order '" + std::string(tokens[2].text) + "'");
     if (*n < 0 || *n > file_max_degree_)
-      fail_at(line, tokens[1], "degree " + std::to_string(*n) + " out of range 0.." + std::to_string(file_max_degree_) + " (max_degree)");
+      fail_at(
+          line, tokens[1],
+          "degree " + std::to_string(*n) + " out of range 0.." + std::to_string(file_max_degree_) + " (max_degree)");
     if (*m < 0) fail_at(line, tokens[2], "order " + std::to_string(*m) + " is negative");
     if (*m > *n) fail_at(line, tokens[2], "order " + std::to_string(*m) + " exceeds degree " + std::to_string(*n));
     std::array<double, 2> cs{};
@@ -271,7 +287,8 @@ class GfcParser {
     }
     if (*m == 0 && cs[1] != 0.0) fail_at(line, tokens[4], "S of order 0 must be zero");
     const std::size_t index = GravityField::index(*n, *m);
-    if (seen_[index]) fail_at(line, tokens[1], "duplicate coefficient n=" + std::to_string(*n) + " m=" + std::to_string(*m));
+    if (seen_[index])
+      fail_at(line, tokens[1], "duplicate coefficient n=" + std::to_string(*n) + " m=" + std::to_string(*m));
     seen_[index] = 1;
     if (*n <= kept_degree_) {
       field_.c[index] = cs[0];
@@ -297,13 +314,12 @@ class GfcParser {
   std::array<bool, 9> seen_key_{};
   int sigma_columns_ = -1;  // -1: no errors keyword, any number of trailing sigma columns
   int max_degree_line_ = 0, max_degree_column_ = 0;
-  int kept_degree_ = -1;       // coefficients stored: n <= kept_degree_
-  int file_max_degree_ = -1;   // coefficients validated: n <= file_max_degree_ (the declared max_degree)
+  int kept_degree_ = -1;      // coefficients stored: n <= kept_degree_
+  int file_max_degree_ = -1;  // coefficients validated: n <= file_max_degree_ (the declared max_degree)
   std::vector<char> seen_;
 };
 
 }  // namespace
-
 
 GravityField zero_field(std::string model_name, double gm_m3_s2, double radius_m, int degree) {
   GravityField field;

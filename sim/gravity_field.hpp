@@ -4,19 +4,19 @@
 #include <cstddef>
 #include <stdexcept>
 
-#include "sim/source_error.hpp"
 #include <string>
 #include <vector>
+#include "sim/source_error.hpp"
 
 namespace ff {
 
 enum class TideSystem { tide_free, zero_tide, mean_tide, unknown };
 
 struct GravityField {
-  std::string model_name;     // "modelname" of the header (may be empty)
-  double gm_m3_s2 = 0.0;      // the field's own GM ("earth_gravity_constant"), m^3/s^2
-  double radius_m = 0.0;      // the field's reference radius, m
-  int max_degree = -1;        // coefficients are present for 0 <= m <= n <= max_degree
+  std::string model_name;  // "modelname" of the header (may be empty)
+  double gm_m3_s2 = 0.0;   // the field's own GM ("earth_gravity_constant"), m^3/s^2
+  double radius_m = 0.0;   // the field's reference radius, m
+  int max_degree = -1;     // coefficients are present for 0 <= m <= n <= max_degree
   TideSystem tide_system = TideSystem::unknown;
   // Fully normalized coefficients (geodesy convention: no Condon-Shortley phase, mean square of
   // P̄nm cos(m lambda) over the sphere is 1), stored triangular: element (n, m) at index(n, m).

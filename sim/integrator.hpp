@@ -26,11 +26,11 @@ enum class RunStatus { ok, impact, non_finite, step_collapse };
 std::string_view to_string(RunStatus status);
 
 struct IntegratorOptions {
-  double tolerance = 1e-12;       // relative local error target (method-specific meaning, documented per method)
-  double initial_step_tu = 0.0;   // 0: chosen automatically
-  double max_step_tu = 1.0;       // never step farther than this
-  double min_step_tu = 1e-9;      // smaller steps count as a step-size collapse
-  double output_step_tu = 0.0;    // hint: the sampling interval; fixed-step methods pick a divisor of it
+  double tolerance = 1e-12;      // relative local error target (method-specific meaning, documented per method)
+  double initial_step_tu = 0.0;  // 0: chosen automatically
+  double max_step_tu = 1.0;      // never step farther than this
+  double min_step_tu = 1e-9;     // smaller steps count as a step-size collapse
+  double output_step_tu = 0.0;   // hint: the sampling interval; fixed-step methods pick a divisor of it
 };
 
 class Integrator {
@@ -58,7 +58,7 @@ std::vector<std::string> integrator_names();
 // good as the integrator's accuracy floor (docs/PERFORMANCE.md, "Three satellites").
 std::string default_integrator(std::size_t satellites);
 // Throws std::invalid_argument for an unknown name.
-std::unique_ptr<Integrator> make_integrator(std::string_view method, Acceleration& f,
-                                            const FormationState& initial, const IntegratorOptions& options);
+std::unique_ptr<Integrator> make_integrator(std::string_view method, Acceleration& f, const FormationState& initial,
+                                            const IntegratorOptions& options);
 
 }  // namespace ff

@@ -10,7 +10,8 @@ namespace ff {
 // Does not include the central term (add PointMass for that).
 class J2Gravity final : public ForceModel {
  public:
-  explicit J2Gravity(double j2 = units::j2_paper, double mu = 1.0, double radius = 1.0) : j2_(j2), mu_(mu), radius_(radius) {}
+  explicit J2Gravity(double j2 = units::j2_paper, double mu = 1.0, double radius = 1.0)
+      : j2_(j2), mu_(mu), radius_(radius) {}
   std::string_view name() const override { return "j2"; }
   std::string description() const override { return "zonal J2 perturbation, closed form (exact)"; }
   void add_acceleration(double t_tu, std::span<const Vec3> r, std::span<Vec3> a_tu2) const override;

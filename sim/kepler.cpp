@@ -3,7 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-
 #include "sim/units.hpp"
 
 namespace ff {
@@ -35,7 +34,8 @@ double solve_kepler(double mean_anomaly_rad, double e) {
 }
 
 CartesianState elements_to_state(const KeplerElements& el, double mu) {
-  if (!(el.e >= 0.0 && el.e < 1.0) || !(el.a > 0.0)) throw std::domain_error("elements_to_state: need a > 0 and 0 <= e < 1");
+  if (!(el.e >= 0.0 && el.e < 1.0) || !(el.a > 0.0))
+    throw std::domain_error("elements_to_state: need a > 0 and 0 <= e < 1");
   const double ecc_anomaly = solve_kepler(el.mean_anomaly_rad, el.e);
   const double cos_e = std::cos(ecc_anomaly), sin_e = std::sin(ecc_anomaly);
   const double b_over_a = std::sqrt(1.0 - el.e * el.e);
@@ -55,9 +55,7 @@ CartesianState elements_to_state(const KeplerElements& el, double mu) {
   return {x_p * p + y_p * q, vx_p * p + vy_p * q};
 }
 
-Vec3 eccentricity_vector(const Vec3& r, const Vec3& v, double mu) {
-  return v.cross(r.cross(v)) / mu - r / r.norm();
-}
+Vec3 eccentricity_vector(const Vec3& r, const Vec3& v, double mu) { return v.cross(r.cross(v)) / mu - r / r.norm(); }
 
 double semi_major_axis(const Vec3& r, const Vec3& v, double mu) {
   const double energy = 0.5 * v.squaredNorm() - mu / r.norm();
@@ -74,7 +72,8 @@ constexpr double kSmallSinInclination = 1e-12;
 constexpr double kNearRetrogradeEquatorial = 1e-12;
 
 void require_elliptic(double a, double e) {
-  if (!(a > 0.0) || !(e < 1.0) || !std::isfinite(a)) throw std::domain_error("state is not an elliptic orbit (e >= 1 or a <= 0)");
+  if (!(a > 0.0) || !(e < 1.0) || !std::isfinite(a))
+    throw std::domain_error("state is not an elliptic orbit (e >= 1 or a <= 0)");
 }
 
 }  // namespace

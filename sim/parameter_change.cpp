@@ -21,12 +21,9 @@ std::string shortest(double x) {
 
 const char* to_string(GravityKind kind) {
   switch (kind) {
-    case GravityKind::point:
-      return "point";
-    case GravityKind::j2:
-      return "j2";
-    case GravityKind::harmonics:
-      return "harmonics";
+    case GravityKind::point: return "point";
+    case GravityKind::j2: return "j2";
+    case GravityKind::harmonics: return "harmonics";
   }
   return "unknown";
 }

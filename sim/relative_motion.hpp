@@ -17,10 +17,10 @@ struct HillFrame {
 };
 
 struct PairDiagnostics {
-  double theta_rad = 0.0;  // lambda_k - lambda_1 wrapped to (-pi, pi]
-  double etilde = 0.0;     // |e_k - e_1|
-  double distance = 0.0;   // |r_k - r_1| (R_E)
-  Vec3 hill = Vec3::Zero(); // r_k - r_1 in satellite 1's Hill frame (R_E)
+  double theta_rad = 0.0;    // lambda_k - lambda_1 wrapped to (-pi, pi]
+  double etilde = 0.0;       // |e_k - e_1|
+  double distance = 0.0;     // |r_k - r_1| (R_E)
+  Vec3 hill = Vec3::Zero();  // r_k - r_1 in satellite 1's Hill frame (R_E)
 };
 
 struct SatelliteDiagnostics {
@@ -32,8 +32,8 @@ struct SatelliteDiagnostics {
 
 // Osculating two-body quantities (mu = 1). Throws std::domain_error for a non-elliptic state.
 SatelliteDiagnostics satellite_diagnostics(const Vec3& r, const Vec3& v);
-PairDiagnostics pair_diagnostics(const Vec3& r1, const Vec3& v1, const SatelliteDiagnostics& d1,
-                                 const Vec3& rk, const SatelliteDiagnostics& dk);
+PairDiagnostics pair_diagnostics(const Vec3& r1, const Vec3& v1, const SatelliteDiagnostics& d1, const Vec3& rk,
+                                 const SatelliteDiagnostics& dk);
 
 // The position of satellite k relative to `centre` in the Hill frame of satellite `frame_of`.
 Vec3 hill_position(const FormationState& s, std::size_t frame_of, const Vec3& centre, std::size_t k);

@@ -12,15 +12,15 @@
 namespace ff {
 
 struct Snapshot {
-  double t_tu = 0.0;                 // time since the epoch
-  Epoch epoch;                       // the scenario epoch (TT); the date shown is epoch + t
-  std::vector<Vec3> r, v;            // inertial positions (R_E) and velocities (R_E/tu), satellite k
-  double earth_angle_rad = 0.0;      // rotation of the Earth-fixed frame about inertial z at t
-  Vec3 sun_direction = Vec3::UnitX(); // unit vector from the Earth to the Sun, inertial
-  std::vector<PairDiagnostics> pairs; // pairs[k - 2]: the pair (1, k)
+  double t_tu = 0.0;                   // time since the epoch
+  Epoch epoch;                         // the scenario epoch (TT); the date shown is epoch + t
+  std::vector<Vec3> r, v;              // inertial positions (R_E) and velocities (R_E/tu), satellite k
+  double earth_angle_rad = 0.0;        // rotation of the Earth-fixed frame about inertial z at t
+  Vec3 sun_direction = Vec3::UnitX();  // unit vector from the Earth to the Sun, inertial
+  std::vector<PairDiagnostics> pairs;  // pairs[k - 2]: the pair (1, k)
   // The parameters in force, for the overlay.
   std::vector<PowerTerm> thrust_terms;
-  std::vector<bool> has_thruster;    // per satellite
+  std::vector<bool> has_thruster;  // per satellite
   // mean_direction admits the power-1 law only (ThrustForce), so the overlay keeps n fixed then.
   ThrustCoupling thrust_coupling = ThrustCoupling::mean_direction;
   GravityKind gravity = GravityKind::j2;

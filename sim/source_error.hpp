@@ -9,9 +9,13 @@ namespace ff {
 class SourceError : public std::runtime_error {
  public:
   SourceError(std::string file, int line, int column, std::string message)
-      : std::runtime_error(line <= 0 ? file + ": " + message
-                                     : file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + message),
-        file_(std::move(file)), line_(line), column_(column), message_(std::move(message)) {}
+      : std::runtime_error(line <= 0
+                               ? file + ": " + message
+                               : file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + message),
+        file_(std::move(file)),
+        line_(line),
+        column_(column),
+        message_(std::move(message)) {}
   const std::string& file() const { return file_; }
   int line() const { return line_; }
   int column() const { return column_; }

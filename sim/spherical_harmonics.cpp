@@ -19,8 +19,10 @@ void check_arguments(const GravityField& field, int degree, int order) {
   if (degree > field.max_degree)
     fail("degree " + std::to_string(degree) + " exceeds the field's max_degree " + std::to_string(field.max_degree));
   if (degree > SphericalHarmonicGravity::kMaxDegree)
-    fail("degree " + std::to_string(degree) + " exceeds the supported maximum " + std::to_string(SphericalHarmonicGravity::kMaxDegree));
-  if (order < 0 || order > degree) fail("order " + std::to_string(order) + " must be in 0..degree (" + std::to_string(degree) + ")");
+    fail("degree " + std::to_string(degree) + " exceeds the supported maximum " +
+         std::to_string(SphericalHarmonicGravity::kMaxDegree));
+  if (order < 0 || order > degree)
+    fail("order " + std::to_string(order) + " must be in 0..degree (" + std::to_string(degree) + ")");
   if (!(field.gm_m3_s2 > 0.0) || !(field.radius_m > 0.0)) fail("the field's GM and radius must be positive");
   if (field.c.size() < GravityField::size_for_degree(degree) || field.s.size() < GravityField::size_for_degree(degree))
     fail("the field holds fewer coefficients than its max_degree needs");
@@ -32,7 +34,8 @@ double sqrt_ratio(double numerator, double denominator) { return std::sqrt(numer
 
 }  // namespace
 
-SphericalHarmonicGravity::SphericalHarmonicGravity(const GravityField& field, int degree, int order, EarthRotation rotation)
+SphericalHarmonicGravity::SphericalHarmonicGravity(const GravityField& field, int degree, int order,
+                                                   EarthRotation rotation)
     : model_name_(field.model_name),
       degree_(degree),
       order_(order),
@@ -54,7 +57,8 @@ SphericalHarmonicGravity::SphericalHarmonicGravity(const GravityField& field, in
     return (n >= 2 && m <= order_) ? table[GravityField::index(n, m)] : 0.0;
   };
   pairs_ = (last_column_ + 2) / 2;
-  rows_.reserve(static_cast<std::size_t>(pairs_) * (static_cast<std::size_t>(big_n) + 2 - static_cast<std::size_t>(pairs_)));
+  rows_.reserve(static_cast<std::size_t>(pairs_) *
+                (static_cast<std::size_t>(big_n) + 2 - static_cast<std::size_t>(pairs_)));
   for (int p = 0; p < pairs_; ++p) {
     for (int n = 2 * p; n <= big_n; ++n) {
       PairRow row{};
@@ -98,12 +102,9 @@ SphericalHarmonicGravity::SphericalHarmonicGravity(const GravityField& field, in
 bool SphericalHarmonicGravity::lanes_supported(GravityLanes lanes) {
   switch (lanes) {
     case GravityLanes::automatic:
-    case GravityLanes::scalar:
-      return true;
-    case GravityLanes::avx2:
-      return gravity_lanes::supports_avx2();
-    case GravityLanes::avx512:
-      return gravity_lanes::supports_avx512() && gravity_lanes::supports_avx2();
+    case GravityLanes::scalar: return true;
+    case GravityLanes::avx2: return gravity_lanes::supports_avx2();
+    case GravityLanes::avx512: return gravity_lanes::supports_avx512() && gravity_lanes::supports_avx2();
   }
   return false;
 }
@@ -115,7 +116,8 @@ void SphericalHarmonicGravity::set_lanes(GravityLanes lanes) {
                                                    : GravityLanes::scalar;
     return;
   }
-  if (!lanes_supported(lanes)) throw std::invalid_argument("spherical harmonics: this processor lacks the requested SIMD lanes");
+  if (!lanes_supported(lanes))
+    throw std::invalid_argument("spherical harmonics: this processor lacks the requested SIMD lanes");
   lanes_ = lanes;
 }
 
@@ -164,7 +166,8 @@ template <class V>
 
 // Row n > j: rho^n Ā_nj by the three-term recursion, added to the sums.
 template <class V>
-[[gnu::always_inline]] inline void step(Chain<V>& c, V alpha, V beta, V cn, V sn, V kc, V ks, double rho_u, double rho2) {
+[[gnu::always_inline]] inline void step(Chain<V>& c, V alpha, V beta, V cn, V sn, V kc, V ks, double rho_u,
+                                        double rho2) {
   const V q = (alpha * rho_u) * c.q1 - (beta * rho2) * c.q2;
   c.q2 = c.q1;
   c.q1 = q;
@@ -298,10 +301,8 @@ void SphericalHarmonicGravity::evaluate_group(std::size_t count, double* x, doub
     const double r0[3] = {x[0], y[0], z[0]}, r1[3] = {x[1], y[1], z[1]};
     double gradient[6];
     const gravity_lanes::PairTables tables{degree_, last_column_, pairs_, mu_, radius_, diagonal_.data(), rows_.data()};
-    if (lanes_ == GravityLanes::avx512)
-      gravity_lanes::evaluate_two_avx512(tables, r0, r1, potential, gradient);
-    else
-      gravity_lanes::evaluate_two_avx2(tables, r0, r1, potential, gradient);
+    if (lanes_ == GravityLanes::avx512) gravity_lanes::evaluate_two_avx512(tables, r0, r1, potential, gradient);
+    else gravity_lanes::evaluate_two_avx2(tables, r0, r1, potential, gradient);
     for (std::size_t i = 0; i < 2; ++i) {
       gx[i] = gradient[3 * i];
       gy[i] = gradient[3 * i + 1];
@@ -327,12 +328,10 @@ void SphericalHarmonicGravity::evaluate_group(std::size_t count, double* x, doub
     y[i] = y[count - 1];
     z[i] = z[count - 1];
   }
-  const gravity_lanes::Tables tables{degree_, last_column_, mu_, radius_, diagonal_.data(), order_rows_.data(),
-                                     order_start_.data()};
-  if (!four && lanes_ == GravityLanes::avx512)
-    gravity_lanes::evaluate_avx512(tables, x, y, z, potential, gx, gy, gz);
-  else
-    gravity_lanes::evaluate_avx2(tables, x, y, z, potential, gx, gy, gz);
+  const gravity_lanes::Tables tables{
+      degree_, last_column_, mu_, radius_, diagonal_.data(), order_rows_.data(), order_start_.data()};
+  if (!four && lanes_ == GravityLanes::avx512) gravity_lanes::evaluate_avx512(tables, x, y, z, potential, gx, gy, gz);
+  else gravity_lanes::evaluate_avx2(tables, x, y, z, potential, gx, gy, gz);
 }
 
 void SphericalHarmonicGravity::evaluate_fixed_batch(std::span<const Vec3> r_fixed, std::span<FixedValue> out) const {
@@ -363,7 +362,8 @@ SphericalHarmonicGravity::FixedValue SphericalHarmonicGravity::evaluate_fixed(co
 double SphericalHarmonicGravity::potential(double t_tu, const Vec3& r_inertial) const {
   const double eta = rotation_.angle_rad(t_tu);
   const double ce = std::cos(eta), se = std::sin(eta);
-  const Vec3 r_fixed(ce * r_inertial.x() + se * r_inertial.y(), ce * r_inertial.y() - se * r_inertial.x(), r_inertial.z());
+  const Vec3 r_fixed(ce * r_inertial.x() + se * r_inertial.y(), ce * r_inertial.y() - se * r_inertial.x(),
+                     r_inertial.z());
   return evaluate_fixed(r_fixed).potential;
 }
 

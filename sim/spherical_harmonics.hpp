@@ -117,7 +117,7 @@ class SphericalHarmonicGravity final : public ForceModel {
 
   std::string model_name_;
   int degree_, order_;
-  int last_column_;            // min(M + 1, N): column M + 1 feeds only the u-derivative of order M
+  int last_column_;  // min(M + 1, N): column M + 1 feeds only the u-derivative of order M
   double mu_, radius_;
   EarthRotation rotation_;
   int pairs_;                     // (last_column_ + 2) / 2

@@ -50,10 +50,10 @@ struct Tables {
 // Points in SoA form: x[i], y[i], z[i] Earth-fixed (R_E) for lanes i = 0..W-1; writes the
 // perturbing potential (GM_E / R_E) and gradient (GM_E / R_E^2) of each lane. Requires r > 0.
 // The caller checks the processor (supports_avx2 / supports_avx512) before calling.
-void evaluate_avx2(const Tables& t, const double* x, const double* y, const double* z, double* potential,
-                   double* gx, double* gy, double* gz);  // W = 4
-void evaluate_avx512(const Tables& t, const double* x, const double* y, const double* z, double* potential,
-                     double* gx, double* gy, double* gz);  // W = 8
+void evaluate_avx2(const Tables& t, const double* x, const double* y, const double* z, double* potential, double* gx,
+                   double* gy, double* gz);  // W = 4
+void evaluate_avx512(const Tables& t, const double* x, const double* y, const double* z, double* potential, double* gx,
+                     double* gy, double* gz);  // W = 8
 // Two satellites (Earth-fixed r0, r1, R_E) in the single-satellite layout, two orders per satellite
 // in four lanes: potential[0..1], gradient[0..5] (x, y, z of each). Requires r > 0. The AVX-512
 // build of the same code (AVX-512VL: 32 registers) avoids spilling the sums.

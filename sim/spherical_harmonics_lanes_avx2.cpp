@@ -35,7 +35,9 @@ bool supports_avx2() { return __builtin_cpu_supports("avx2"); }
 namespace ff::gravity_lanes {
 // Not an x86-64 build: supports_avx2() is false, so SphericalHarmonicGravity never calls the kernels.
 bool supports_avx2() { return false; }
-void evaluate_avx2(const Tables&, const double*, const double*, const double*, double*, double*, double*, double*) { __builtin_trap(); }
+void evaluate_avx2(const Tables&, const double*, const double*, const double*, double*, double*, double*, double*) {
+  __builtin_trap();
+}
 void evaluate_two_avx2(const PairTables&, const double*, const double*, double*, double*) { __builtin_trap(); }
 }  // namespace ff::gravity_lanes
 #endif

@@ -35,7 +35,9 @@ bool supports_avx512() { return __builtin_cpu_supports("avx512f") && __builtin_c
 namespace ff::gravity_lanes {
 // Not an x86-64 build: supports_avx512() is false, so SphericalHarmonicGravity never calls the kernels.
 bool supports_avx512() { return false; }
-void evaluate_avx512(const Tables&, const double*, const double*, const double*, double*, double*, double*, double*) { __builtin_trap(); }
+void evaluate_avx512(const Tables&, const double*, const double*, const double*, double*, double*, double*, double*) {
+  __builtin_trap();
+}
 void evaluate_two_avx512(const PairTables&, const double*, const double*, double*, double*) { __builtin_trap(); }
 }  // namespace ff::gravity_lanes
 #endif

@@ -3,9 +3,9 @@
 // once in the four lanes of a 32-byte register, lanes (satellite 0: order j, j + 1; satellite 1:
 // order j, j + 1). Included by spherical_harmonics_lanes_avx2.cpp and _avx512.cpp after their target
 // pragma, with FF_PAIR_FUNCTION defined (AVX-512VL gives it 32 registers: no spills); it
-// includes nothing (<immintrin.h> comes before the pragma). Each lane repeats SphericalHarmonicGravity::evaluate_one operation for
-// operation (spherical_harmonics.cpp): the first rows of each pair, the last single order and the
-// sums over orders are done per satellite (lanes = satellites, or scalar) exactly as there.
+// includes nothing (<immintrin.h> comes before the pragma). Each lane repeats SphericalHarmonicGravity::evaluate_one
+// operation for operation (spherical_harmonics.cpp): the first rows of each pair, the last single order and the sums
+// over orders are done per satellite (lanes = satellites, or scalar) exactly as there.
 
 namespace {
 
@@ -13,7 +13,9 @@ typedef double Two __attribute__((vector_size(2 * sizeof(double))));   // lanes:
 typedef double Four __attribute__((vector_size(4 * sizeof(double))));  // lanes: (sat 0: j, j+1), (sat 1: j, j+1)
 
 // (p[0], p[1], p[0], p[1]): one 16-byte broadcast load (a shuffle would contend for one port).
-inline Four both(const double* p) { return reinterpret_cast<Four>(_mm256_broadcast_pd(reinterpret_cast<const __m128d*>(p))); }
+inline Four both(const double* p) {
+  return reinterpret_cast<Four>(_mm256_broadcast_pd(reinterpret_cast<const __m128d*>(p)));
+}
 
 // One order, the two satellites in the lanes (the scalar path's Chain<double>, twice).
 struct SatChain {
@@ -112,8 +114,8 @@ struct PairKernel {
     sat_step(a, row[1], rho_u, rho2);
     seed_order(b, row[1], 1, j + 1);
     row += 2;
-    return PairChain{mix(a.q1, b.q1), mix(a.q2, b.q2), mix(a.gc, b.gc), mix(a.gs, b.gs), mix(a.rc, b.rc),
-                     mix(a.rs, b.rs),  mix(a.dc, b.dc), mix(a.ds, b.ds), Four{a.w, b.w, a.w, b.w}};
+    return PairChain{mix(a.q1, b.q1), mix(a.q2, b.q2), mix(a.gc, b.gc), mix(a.gs, b.gs),         mix(a.rc, b.rc),
+                     mix(a.rs, b.rs), mix(a.dc, b.dc), mix(a.ds, b.ds), Four{a.w, b.w, a.w, b.w}};
   }
   void add_pair(const PairChain& c, int j) {
     for (int k = 0; k < 2; ++k)
@@ -174,7 +176,8 @@ void FF_PAIR_FUNCTION(const PairTables& tab, const double* r0, const double* r1,
       SatChain a;
       kernel.seed_order(a, *row++, 0, j);
       for (int n = j + 1; n <= big_n; ++n) sat_step(a, *row++, rho_u2, rho2_2);
-      for (int k = 0; k < 2; ++k) sat_add_order(total[k], a.gc[k], a.gs[k], a.rc[k], a.rs[k], a.dc[k], a.ds[k], j, s[k], t[k]);
+      for (int k = 0; k < 2; ++k)
+        sat_add_order(total[k], a.gc[k], a.gs[k], a.rc[k], a.rs[k], a.dc[k], a.ds[k], j, s[k], t[k]);
     }
   }
 

@@ -60,8 +60,7 @@ double periodic_mean(const Integrand& g) {
   double estimate = sum.value() / static_cast<double>(nodes);
   while (nodes < kMaxNodes) {
     const long finer = 2 * nodes;
-    for (long j = 1; j < finer; j += 2)
-      add_node(units::two_pi * (static_cast<double>(j) / static_cast<double>(finer)));
+    for (long j = 1; j < finer; j += 2) add_node(units::two_pi * (static_cast<double>(j) / static_cast<double>(finer)));
     nodes = finer;
     const double refined = sum.value() / static_cast<double>(nodes);
     const double scale = abs_sum.value() / static_cast<double>(nodes);
@@ -125,8 +124,7 @@ double theta_omega_squared(double a, double etilde, std::span<const PowerTerm> t
   return thrusters_factor * sum.value();
 }
 
-double theta_angular_frequency(double a, double etilde, std::span<const PowerTerm> terms,
-                               double thrusters_factor) {
+double theta_angular_frequency(double a, double etilde, std::span<const PowerTerm> terms, double thrusters_factor) {
   const double omega_squared = theta_omega_squared(a, etilde, terms, thrusters_factor);
   if (!(omega_squared > 0.0)) throw std::domain_error("theory: omega^2 <= 0, theta is not restored");
   return std::sqrt(omega_squared);

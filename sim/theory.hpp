@@ -80,8 +80,7 @@ double d2_by_power(double n);
 // kOneThrusterFactor). May be <= 0 when negative coefficients dominate (no restoring force).
 double theta_omega_squared(double a, double etilde, std::span<const PowerTerm> terms, double thrusters_factor);
 // omega = sqrt(omega^2) in rad/tu. Throws std::domain_error if omega^2 <= 0.
-double theta_angular_frequency(double a, double etilde, std::span<const PowerTerm> terms,
-                               double thrusters_factor);
+double theta_angular_frequency(double a, double etilde, std::span<const PowerTerm> terms, double thrusters_factor);
 // 2 pi / omega in tu. Throws std::domain_error if omega^2 <= 0.
 double theta_period_tu(double a, double etilde, std::span<const PowerTerm> terms, double thrusters_factor);
 

@@ -8,7 +8,8 @@
 namespace ff {
 
 ThetaOscillation::ThetaOscillation(double window_tu) : window_tu_(window_tu) {
-  if (!(window_tu > 0.0) || !std::isfinite(window_tu)) throw std::invalid_argument("ThetaOscillation: window must be positive");
+  if (!(window_tu > 0.0) || !std::isfinite(window_tu))
+    throw std::invalid_argument("ThetaOscillation: window must be positive");
 }
 
 void ThetaOscillation::add(double t_tu, double theta_rad) {
@@ -29,7 +30,8 @@ void ThetaOscillation::add(double t_tu, double theta_rad) {
     if (!(t_tu > prev.t_tu)) throw std::invalid_argument("ThetaOscillation: samples must have increasing times");
     const double piece = 0.5 * (prev.theta_rad + theta) * (t_tu - prev.t_tu);
     const double sum = integral_ + piece;  // Neumaier compensated summation
-    integral_compensation_ += std::abs(integral_) >= std::abs(piece) ? (integral_ - sum) + piece : (piece - sum) + integral_;
+    integral_compensation_ +=
+        std::abs(integral_) >= std::abs(piece) ? (integral_ - sum) + piece : (piece - sum) + integral_;
     integral_ = sum;
   }
   window_.push_back({t_tu, theta, integral_ + integral_compensation_});
@@ -59,7 +61,8 @@ ThetaOscillation::Result ThetaOscillation::result() const {
   // Time-weighted mean of the averaged series (trapezoid rule).
   double weighted = 0.0;
   for (std::size_t i = 1; i < n; ++i)
-    weighted += 0.5 * (averaged_theta_rad_[i - 1] + averaged_theta_rad_[i]) * (averaged_t_tu_[i] - averaged_t_tu_[i - 1]);
+    weighted +=
+        0.5 * (averaged_theta_rad_[i - 1] + averaged_theta_rad_[i]) * (averaged_t_tu_[i] - averaged_t_tu_[i - 1]);
   r.mean_rad = weighted / (averaged_t_tu_[n - 1] - averaged_t_tu_[0]);
 
   double amplitude = 0.0, first_crossing = 0.0, last_crossing = 0.0;

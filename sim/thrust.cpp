@@ -2,8 +2,8 @@
 
 #include <array>
 #include <cmath>
-#include <limits>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 #include "sim/thrust_noise.hpp"
@@ -72,7 +72,8 @@ ThrustForce::ThrustForce(const ThrustConfig& config, std::size_t satellites)
   for (std::size_t k = 0; k < satellites; ++k) factors_.push_back(thrust_direction_factors(config.seed, k, noise_));
 }
 
-std::vector<ThrustForce::Term> ThrustForce::prepare_terms(const std::vector<PowerTerm>& terms, ThrustCoupling coupling) {
+std::vector<ThrustForce::Term> ThrustForce::prepare_terms(const std::vector<PowerTerm>& terms,
+                                                          ThrustCoupling coupling) {
   std::vector<Term> prepared;
   for (const PowerTerm& term : terms) {
     if (!std::isfinite(term.power) || term.power == 0.0) {
@@ -98,14 +99,16 @@ std::string ThrustForce::description() const {
   }
   std::size_t thrusting = 0;
   for (bool on : has_thruster_) thrusting += on ? 1 : 0;
-  std::snprintf(buffer, sizeof buffer, ", %zu of %zu thrusting, direction noise %g", thrusting, has_thruster_.size(), noise_);
-  return "thrust +grad R12, R12 = " + (law.empty() ? std::string("0") : law) + ", " + coupling_name(coupling_) + buffer +
-         " (exact to rounding)";
+  std::snprintf(buffer, sizeof buffer, ", %zu of %zu thrusting, direction noise %g", thrusting, has_thruster_.size(),
+                noise_);
+  return "thrust +grad R12, R12 = " + (law.empty() ? std::string("0") : law) + ", " + coupling_name(coupling_) +
+         buffer + " (exact to rounding)";
 }
 
 double ThrustForce::radial_factor(double distance) const {
   double factor = 0.0;
-  for (const Term& term : terms_) factor += term.power_times_coefficient * distance_power(distance, term.gradient_exponent);
+  for (const Term& term : terms_)
+    factor += term.power_times_coefficient * distance_power(distance, term.gradient_exponent);
   return factor;
 }
 
@@ -192,7 +195,8 @@ void ThrustForce::add_mean_direction(std::span<const Vec3> r, std::span<Vec3> a_
   }
 }
 
-void ThrustForce::add_mean_thrust(std::size_t k, Vec3 sum, std::size_t others, double epsilon, std::span<Vec3> a_tu2) const {
+void ThrustForce::add_mean_thrust(std::size_t k, Vec3 sum, std::size_t others, double epsilon,
+                                  std::span<Vec3> a_tu2) const {
   if (others == 0) return;
   const double sum_norm = sum.norm();
   if (sum_norm < kCancelledMean * static_cast<double>(others)) return;

@@ -34,7 +34,8 @@ __attribute__((target("avx512f"))) void unit_vectors_avx512(const double* x, con
     const __m512d dx = _mm512_sub_pd(xk, _mm512_loadu_pd(x + j));
     const __m512d dy = _mm512_sub_pd(yk, _mm512_loadu_pd(y + j));
     const __m512d dz = _mm512_sub_pd(zk, _mm512_loadu_pd(z + j));
-    const __m512d d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+    const __m512d d2 =
+        _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
     // All lanes masked in: the same square root, without _mm512_sqrt_pd's undefined source that
     // GCC 12 warns about.
     const __m512d d = _mm512_mask_sqrt_pd(d2, 0xFF, d2);

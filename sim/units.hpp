@@ -13,8 +13,8 @@ inline constexpr double deg = pi / 180.0;  // radians per degree
 inline constexpr double earth_radius_km = 6378.137;
 inline constexpr double time_unit_s = 806.811064922699;
 // GM_E = R_E^3 / T^2 = 398600.5 km^3/s^2 (Vallado's SGP4 "wgs84" set with j2_paper).
-inline constexpr double gm_earth_km3_s2 = earth_radius_km * earth_radius_km * earth_radius_km /
-                                          (time_unit_s * time_unit_s);
+inline constexpr double gm_earth_km3_s2 =
+    earth_radius_km * earth_radius_km * earth_radius_km / (time_unit_s * time_unit_s);
 inline constexpr double seconds_per_day = 86400.0;
 inline constexpr double day_tu = seconds_per_day / time_unit_s;  // 107.088...
 inline constexpr double julian_year_tu = 365.25 * day_tu;
@@ -34,7 +34,7 @@ inline constexpr double gm_sun_km3_s2 = 1.32712440018e11;
 inline constexpr double gm_moon_km3_s2 = 4902.800066;
 inline constexpr double gm_sun = gm_sun_km3_s2 / gm_earth_km3_s2;    // in GM_E
 inline constexpr double gm_moon = gm_moon_km3_s2 / gm_earth_km3_s2;  // in GM_E
-inline constexpr double au_km = 149597870.700;  // IAU 2012
+inline constexpr double au_km = 149597870.700;                       // IAU 2012
 
 inline constexpr double km_to_re(double km) { return km / earth_radius_km; }
 inline constexpr double re_to_km(double re) { return re * earth_radius_km; }

@@ -53,8 +53,8 @@ inline Agreement agreement(const FormationState& x, const FormationState& ref) {
 
 // Runs `method` at `tolerance` (or with gauss_jackson8's step fixed to steps_per_rev per
 // revolution of the first satellite) on the paper pair with J2 to t_tu. Empty on failure.
-inline FormationState run_pair(const std::string& method, double tolerance, double t_tu, std::uint64_t* evaluations = nullptr,
-                               double steps_per_rev = 0.0) {
+inline FormationState run_pair(const std::string& method, double tolerance, double t_tu,
+                               std::uint64_t* evaluations = nullptr, double steps_per_rev = 0.0) {
   const auto model = earth_j2();
   Acceleration f(*model);
   IntegratorOptions options;

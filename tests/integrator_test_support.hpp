@@ -108,9 +108,7 @@ inline const Vec3 r_km(-4219.7527, 4363.0292, -3958.7666);
 inline const Vec3 v_kms(3.689866, -1.916735, -6.112511);
 inline constexpr double gm_km3_s2 = 398600.4418;
 inline constexpr double dt_s = 2400.0;
-inline CartesianState initial_state() {
-  return {r0_km / units::earth_radius_km, v0_kms / units::velocity_unit_kmps};
-}
+inline CartesianState initial_state() { return {r0_km / units::earth_radius_km, v0_kms / units::velocity_unit_kmps}; }
 // Within half a unit of the last printed digit (the rounding; Vallado's own solution is good
 // to that level).
 inline bool matches_printed(const Vec3& r_km_computed, const Vec3& v_kms_computed, const Vec3& r_km_printed = r_km,

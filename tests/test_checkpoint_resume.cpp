@@ -38,21 +38,24 @@ struct KillPoint {
 };
 
 // Runs until complete, killing session i at points[i] (a fresh start when no checkpoint exists).
-Chain run_with_kills(const std::filesystem::path& scenario, const std::filesystem::path& out, std::uintmax_t final_bytes,
-                     const std::vector<KillPoint>& points, const std::filesystem::path& log) {
+Chain run_with_kills(const std::filesystem::path& scenario, const std::filesystem::path& out,
+                     std::uintmax_t final_bytes, const std::vector<KillPoint>& points,
+                     const std::filesystem::path& log) {
   Chain chain;
   const auto partial = out / "timeseries.csv.partial";
   for (std::size_t session = 0;; ++session) {
     const bool resume = std::filesystem::exists(out / "checkpoint.ffck");
-    std::vector<std::string> args = resume ? std::vector<std::string>{"run", "--resume", out.string()}
-                                           : std::vector<std::string>{"run", scenario.string(), "--out", out.string(), "--force"};
+    std::vector<std::string> args =
+        resume ? std::vector<std::string>{"run", "--resume", out.string()}
+               : std::vector<std::string>{"run", scenario.string(), "--out", out.string(), "--force"};
     for (const char* a : {"--quiet", "--checkpoint-every", "0.01"}) args.push_back(a);
     chain.resumes += resume;
     const pid_t pid = spawn_formflight(args, log);
     if (session < points.size()) {
       const auto threshold = static_cast<std::uintmax_t>(points[session].fraction * static_cast<double>(final_bytes));
       bool hit = false;
-      const int rc = signal_when(pid, [&] { return size_or_zero(partial) >= threshold; }, points[session].extra, SIGKILL, hit);
+      const int rc = signal_when(
+          pid, [&] { return size_or_zero(partial) >= threshold; }, points[session].extra, SIGKILL, hit);
       if (hit) {
         ++chain.kills;
         continue;
@@ -78,13 +81,16 @@ void kill_and_resume(const std::string& method) {
   const auto scenario = dir / "triangle.toml";
   write_text(scenario, triangle(method));
   const auto log = dir / "log";
-  ASSERT_EQ(run_formflight("run '" + scenario.string() + "' --out '" + (dir / "reference").string() + "' --quiet").exit_code, 0);
+  ASSERT_EQ(
+      run_formflight("run '" + scenario.string() + "' --out '" + (dir / "reference").string() + "' --quiet").exit_code,
+      0);
   // Kill points: at start-up (before any checkpoint), then spread over the run by progress, each
   // a few milliseconds after the threshold so that kills fall at arbitrary instructions (inside a
   // step, a CSV write, a checkpoint's rename...).
   const std::uintmax_t final_bytes = size_or_zero(dir / "reference" / "timeseries.csv");
-  const Chain chain = run_with_kills(scenario, dir / "out", final_bytes,
-                                     {{0.0, 5ms}, {0.12, 3ms}, {0.3, 17ms}, {0.45, 1ms}, {0.6, 29ms}, {0.8, 8ms}, {0.95, 0ms}}, log);
+  const Chain chain =
+      run_with_kills(scenario, dir / "out", final_bytes,
+                     {{0.0, 5ms}, {0.12, 3ms}, {0.3, 17ms}, {0.45, 1ms}, {0.6, 29ms}, {0.8, 8ms}, {0.95, 0ms}}, log);
   expect_same_outputs(dir / "reference", dir / "out");
   EXPECT_GE(chain.kills, 5) << "the run ended before most kills: the kill points test nothing";
   EXPECT_GE(chain.resumes, 4);
@@ -103,8 +109,12 @@ TEST(CheckpointResume, ComparisonRejectsADifferentRun) {
   std::string other = one;
   other.replace(other.find("[run]"), 5, "tolerance = 1e-11\n[run]");
   write_text(dir / "b.toml", other);
-  ASSERT_EQ(run_formflight("run '" + (dir / "a.toml").string() + "' --out '" + (dir / "a").string() + "' --quiet").exit_code, 0);
-  ASSERT_EQ(run_formflight("run '" + (dir / "b.toml").string() + "' --out '" + (dir / "b").string() + "' --quiet").exit_code, 0);
+  ASSERT_EQ(
+      run_formflight("run '" + (dir / "a.toml").string() + "' --out '" + (dir / "a").string() + "' --quiet").exit_code,
+      0);
+  ASSERT_EQ(
+      run_formflight("run '" + (dir / "b.toml").string() + "' --out '" + (dir / "b").string() + "' --quiet").exit_code,
+      0);
   EXPECT_NE(read_text(dir / "a" / "timeseries.csv"), read_text(dir / "b" / "timeseries.csv"));
 }
 
@@ -116,7 +126,9 @@ void interrupt_then_resume(int signal, int expected_exit, bool compare) {
   write_text(scenario, triangle("dop853"));
   const auto log = dir / "log";
   if (compare) {
-    ASSERT_EQ(run_formflight("run '" + scenario.string() + "' --out '" + (dir / "reference").string() + "' --quiet").exit_code, 0);
+    ASSERT_EQ(run_formflight("run '" + scenario.string() + "' --out '" + (dir / "reference").string() + "' --quiet")
+                  .exit_code,
+              0);
   }
   // --checkpoint-every 0: the only checkpoint is the one the signal asks for.
   // The signal comes once the first 1 MiB block of rows is on disk (the handlers are installed
@@ -124,11 +136,13 @@ void interrupt_then_resume(int signal, int expected_exit, bool compare) {
   bool hit = false;
   const auto partial = dir / "out" / "timeseries.csv.partial";
   const int rc = signal_when(
-      spawn_formflight({"run", scenario.string(), "--out", (dir / "out").string(), "--quiet", "--checkpoint-every", "0"}, log),
+      spawn_formflight(
+          {"run", scenario.string(), "--out", (dir / "out").string(), "--quiet", "--checkpoint-every", "0"}, log),
       [&] { return size_or_zero(partial) >= (1u << 20); }, 0ms, signal, hit);
   ASSERT_TRUE(hit);
   EXPECT_EQ(rc, expected_exit) << read_text(log);
-  EXPECT_NE(read_text(log).find("formflight run --resume " + (dir / "out").string()), std::string::npos) << read_text(log);
+  EXPECT_NE(read_text(log).find("formflight run --resume " + (dir / "out").string()), std::string::npos)
+      << read_text(log);
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "checkpoint.ffck"));
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / "timeseries.csv"));  // nothing under a final name yet
 
@@ -153,9 +167,11 @@ TEST(CheckpointResume, DamagedOrMissingCheckpointIsRefused) {
   write_text(scenario, triangle("dop853"));
   bool hit = false;
   const auto partial = dir / "out" / "timeseries.csv.partial";
-  signal_when(spawn_formflight({"run", scenario.string(), "--out", (dir / "out").string(), "--quiet", "--checkpoint-every", "0"},
-                               dir / "log"),
-              [&] { return size_or_zero(partial) >= (1u << 20); }, 0ms, SIGTERM, hit);
+  signal_when(
+      spawn_formflight(
+          {"run", scenario.string(), "--out", (dir / "out").string(), "--quiet", "--checkpoint-every", "0"},
+          dir / "log"),
+      [&] { return size_or_zero(partial) >= (1u << 20); }, 0ms, SIGTERM, hit);
   ASSERT_TRUE(hit);
   const auto file = dir / "out" / "checkpoint.ffck";
   std::string bytes = read_text(file);

@@ -37,8 +37,9 @@ SimulationSetup setup_of(const std::string& toml) {
 std::string scenario_text(int satellites, const std::string& method) {
   return "title = \"checkpoint test\"\n[model]\ngravity = \"j2\"\n[thrust]\nepsilon = 1e-6\nthrusters = \"all\"\n"
          "[formation]\nsatellites = " +
-         std::to_string(satellites) + "\na_km = 7000.0\ndelta_a_km = 1.0\ne = 0.01\ni_deg = 30.0\n[integrator]\nmethod = \"" +
-         method + "\"\n[run]\nduration_tu = 100.0\n";
+         std::to_string(satellites) +
+         "\na_km = 7000.0\ndelta_a_km = 1.0\ne = 0.01\ni_deg = 30.0\n[integrator]\nmethod = \"" + method +
+         "\"\n[run]\nduration_tu = 100.0\n";
 }
 
 // Runs `setup` sampled every sample_tu up to end_tu; every `segment` samples the simulation is

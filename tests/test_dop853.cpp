@@ -46,12 +46,15 @@ TableauResiduals tableau_residuals(const double (&a)[16][16], const double (&c)[
   for (int j = 0; j < tab::kStages; ++j) e5 += tab::kE5[j];
   for (int r = 0; r < 4; ++r)
     for (int j = 0; j < tab::kDenseStages; ++j) dense[r] += tab::kD[r][j];
-  res.estimates = std::max({std::abs(e5), std::abs(tab::kBhh1 + tab::kBhh2 + tab::kBhh3 - 1.0), std::abs(dense[0]) / 100,
-                            std::abs(dense[1]) / 100, std::abs(dense[2]) / 100, std::abs(dense[3]) / 100});
+  res.estimates =
+      std::max({std::abs(e5), std::abs(tab::kBhh1 + tab::kBhh2 + tab::kBhh3 - 1.0), std::abs(dense[0]) / 100,
+                std::abs(dense[1]) / 100, std::abs(dense[2]) / 100, std::abs(dense[3]) / 100});
   return res;
 }
 
-bool tableau_consistent(const TableauResiduals& r) { return r.row_sums < 1e-14 && r.quadrature < 1e-14 && r.estimates < 1e-14; }
+bool tableau_consistent(const TableauResiduals& r) {
+  return r.row_sums < 1e-14 && r.quadrature < 1e-14 && r.estimates < 1e-14;
+}
 
 TEST(Dop853Tableau, SatisfiesRowSumsQuadratureAndEstimateConditions) {
   const TableauResiduals r = tableau_residuals(dop853_tableau::kA, dop853_tableau::kC);
@@ -95,7 +98,8 @@ TEST(Dop853Vallado, Example2_4MatchesPrintedValuesAndOwnKepler) {
   const ValladoResult analytic = vallado_by_kepler(test::vallado::gm_km3_s2);
   std::printf("dop853 - printed: %.2e km, %.2e km/s; dop853 - own Kepler: %.2e km\n",
               (integrated.r_km - test::vallado::r_km).cwiseAbs().maxCoeff(),
-              (integrated.v_kms - test::vallado::v_kms).cwiseAbs().maxCoeff(), (integrated.r_km - analytic.r_km).norm());
+              (integrated.v_kms - test::vallado::v_kms).cwiseAbs().maxCoeff(),
+              (integrated.r_km - analytic.r_km).norm());
   EXPECT_TRUE(test::vallado::matches_printed(integrated.r_km, integrated.v_kms));
   // Against the analytic propagation: half an orbit at tolerance 1e-13 leaves ~1e-12 relative;
   // 1e-8 km is 1.4e-12 of the radius.
@@ -118,7 +122,8 @@ TEST(Dop853Vallado, PaperGmShiftsTheResultByTheAnalyticGmEffect) {
 TEST(Dop853Vallado, FailingVariantRejectsAPerturbedPrintedValue) {
   const ValladoResult x = vallado_by_dop853(test::vallado::gm_km3_s2);
   EXPECT_FALSE(test::vallado::matches_printed(x.r_km, x.v_kms, test::vallado::r_km + Vec3(0.0, 2e-4, 0.0)));
-  EXPECT_FALSE(test::vallado::matches_printed(x.r_km, x.v_kms, test::vallado::r_km, test::vallado::v_kms + Vec3(0, 0, 2e-6)));
+  EXPECT_FALSE(
+      test::vallado::matches_printed(x.r_km, x.v_kms, test::vallado::r_km, test::vallado::v_kms + Vec3(0, 0, 2e-6)));
 }
 
 // ---------------------------------------------------------------- random orbits
@@ -280,7 +285,9 @@ TEST(Dop853DenseOutput, FailingVariantRejectsSamplesAtShiftedTimes) {
 }
 
 // ---------------------------------------------------------------- time
-bool time_is_exact(double t_tu, double expected_tu) { return std::abs(t_tu - expected_tu) <= 2.0 * std::abs(expected_tu) * 1.1e-16; }
+bool time_is_exact(double t_tu, double expected_tu) {
+  return std::abs(t_tu - expected_tu) <= 2.0 * std::abs(expected_tu) * 1.1e-16;
+}
 
 TEST(CompensatedTime, NoDriftOverAMillionSteps) {
   // 0.1 is not a binary fraction: a plain sum of 1e6 steps drifts by ~1e-6 tu.

@@ -33,8 +33,9 @@ TEST(EarthRotation, EpochAngleAtJ2000) {
 
 TEST(EarthRotation, EpochAngleAtTheDefaultEpoch) {
   const ff::Epoch epoch{};  // 2015-01-01T00:00:00 TT
-  const long double tu = (static_cast<long double>(epoch.jd1_tt) - 2451545.0L) + static_cast<long double>(epoch.jd2_tt) -
-                        static_cast<long double>(ff::tt_minus_ut1_s) / 86400.0L;
+  const long double tu = (static_cast<long double>(epoch.jd1_tt) - 2451545.0L) +
+                         static_cast<long double>(epoch.jd2_tt) -
+                         static_cast<long double>(ff::tt_minus_ut1_s) / 86400.0L;
   const double eta0 = ff::earth_rotation_angle_rad(epoch);
   std::printf("eta0 at 2015-01-01T00:00:00 TT: %.15f rad\n", eta0);
   EXPECT_TRUE(same_angle(eta0, era_reference(tu)));
@@ -45,9 +46,9 @@ TEST(EarthRotation, EpochAngleAtTheDefaultEpoch) {
 TEST(EarthRotation, AngleCheckRejectsUt1EqualToTt) {
   // Deliberately failing input: forgetting the TT - UT1 offset moves the angle by 5e-3 rad.
   const ff::Epoch epoch{};
-  EXPECT_FALSE(same_angle(ff::earth_rotation_angle_rad(epoch),
-                          era_reference((static_cast<long double>(epoch.jd1_tt) - 2451545.0L) +
-                                        static_cast<long double>(epoch.jd2_tt))));
+  EXPECT_FALSE(same_angle(
+      ff::earth_rotation_angle_rad(epoch),
+      era_reference((static_cast<long double>(epoch.jd1_tt) - 2451545.0L) + static_cast<long double>(epoch.jd2_tt))));
 }
 
 TEST(EarthRotation, RotatesAtTheEarthRateOrStaysFrozen) {

@@ -190,8 +190,7 @@ const double three_years_tu = ff::units::days_to_tu(3.0 * 365.25);
 
 // Largest distance (km) between the cache and the reference function over `times`.
 template <class Reference>
-double max_cache_error_km(const ChebyshevEphemeris& ephemeris, const std::vector<double>& times,
-                          Reference reference) {
+double max_cache_error_km(const ChebyshevEphemeris& ephemeris, const std::vector<double>& times, Reference reference) {
   double worst_km = 0.0;
   for (double t_tu : times) {
     worst_km = std::max(worst_km, (ephemeris.position(t_tu) - reference(t_tu)).norm() * km_per_re);
@@ -217,8 +216,8 @@ TEST(Ephemeris, CacheMatchesDirectErfaOverThreeYears) {
     const ChebyshevEphemeris ephemeris(body, epoch_2015);
     const std::vector<double> times = sample_times(three_years_tu, ephemeris.piece_tu(), 3000);
     const double error_km = max_cache_error_km(ephemeris, times, direct_erfa(body));
-    std::printf("%s: max cache error %.3e km over %zu times, 3 years\n", body == Body::sun ? "Sun" : "Moon",
-                error_km, times.size());
+    std::printf("%s: max cache error %.3e km over %zu times, 3 years\n", body == Body::sun ? "Sun" : "Moon", error_km,
+                times.size());
     EXPECT_LE(error_km, body == Body::sun ? sun_cache_bound_km : moon_cache_bound_km);
   }
 }

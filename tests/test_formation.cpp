@@ -18,7 +18,9 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-double angle_difference(double a_rad, double b_rad) { return std::abs(wrap_pi(wrap_two_pi(a_rad) - wrap_two_pi(b_rad))); }
+double angle_difference(double a_rad, double b_rad) {
+  return std::abs(wrap_pi(wrap_two_pi(a_rad) - wrap_two_pi(b_rad)));
+}
 
 // All mean longitudes equal to 1e-14 rad: the recipe's angles are exact sums up to the rounding of
 // (k-1) 2 pi / N and of the degree conversion (a few 1e-16 rad), and mean_longitude reads a state
@@ -26,7 +28,8 @@ double angle_difference(double a_rad, double b_rad) { return std::abs(wrap_pi(wr
 double mean_longitude_spread(const FormationState& f) {
   const double first = mean_longitude(f.r[0], f.v[0]);
   double spread = 0.0;
-  for (std::size_t k = 1; k < f.size(); ++k) spread = std::max(spread, angle_difference(mean_longitude(f.r[k], f.v[k]), first));
+  for (std::size_t k = 1; k < f.size(); ++k)
+    spread = std::max(spread, angle_difference(mean_longitude(f.r[k], f.v[k]), first));
   return spread;
 }
 bool mean_longitudes_equal(const FormationState& f) { return mean_longitude_spread(f) <= 1e-14; }
@@ -65,7 +68,8 @@ TEST(FormationRecipe, PaperRecipeForTwoThreeSixSatellites) {
       EXPECT_NEAR(el.i_rad, rec.i_deg * units::deg, 16.0 * kEps);
       EXPECT_LE(angle_difference(el.raan_rad, rec.raan_deg * units::deg), 32.0 * kEps);
       EXPECT_LE(angle_difference(el.argp_rad, rec.argp_deg * units::deg + step_rad), 64.0 * kEps / rec.e);
-      EXPECT_LE(angle_difference(el.mean_anomaly_rad, rec.mean_anomaly_deg * units::deg - step_rad), 64.0 * kEps / rec.e);
+      EXPECT_LE(angle_difference(el.mean_anomaly_rad, rec.mean_anomaly_deg * units::deg - step_rad),
+                64.0 * kEps / rec.e);
       // The offsets relative to satellite 1.
       EXPECT_LE(angle_difference(el.argp_rad - first.argp_rad, step_rad), 128.0 * kEps / rec.e);
       EXPECT_LE(angle_difference(el.mean_anomaly_rad - first.mean_anomaly_rad, -step_rad), 128.0 * kEps / rec.e);

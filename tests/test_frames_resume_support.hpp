@@ -59,8 +59,8 @@ inline bool same_folder(const std::filesystem::path& a, const std::filesystem::p
 // For the designed-to-fail tests: copies `reference` to `copy` (which must not exist), checks that
 // same_folder accepts the copy, flips one bit in the middle of frame q and returns whether
 // same_folder still accepts it (it must not).
-inline bool same_folder_accepts_a_changed_frame(const std::filesystem::path& reference, const std::filesystem::path& copy,
-                                                long long q, std::string& why) {
+inline bool same_folder_accepts_a_changed_frame(const std::filesystem::path& reference,
+                                                const std::filesystem::path& copy, long long q, std::string& why) {
   std::filesystem::copy(reference, copy);
   if (!same_folder(copy, reference, why)) {
     why = "the unchanged copy is rejected: " + why;

@@ -25,10 +25,17 @@ using test::within;
 // -330157/159667200 and Adams-Moulton coefficients -1/2, -1/12, -1/24, -19/720, -3/160,
 // -863/60480, -275/24192, -33953/3628800, -8183/1036800 (the classical tables, e.g.
 // Hairer-Norsett-Wanner I, sections III.1 and III.10).
-constexpr std::array<double, 9> kCowell = {1.0 / 12, 0.0, -1.0 / 240, -1.0 / 240, -221.0 / 60480, -19.0 / 6048,
-                                           -9829.0 / 3628800, -407.0 / 172800, -330157.0 / 159667200};
-constexpr std::array<double, 9> kAdamsMoulton = {-1.0 / 2,       -1.0 / 12,         -1.0 / 24,
-                                                 -19.0 / 720,    -3.0 / 160,        -863.0 / 60480,
+constexpr std::array<double, 9> kCowell = {1.0 / 12,
+                                           0.0,
+                                           -1.0 / 240,
+                                           -1.0 / 240,
+                                           -221.0 / 60480,
+                                           -19.0 / 6048,
+                                           -9829.0 / 3628800,
+                                           -407.0 / 172800,
+                                           -330157.0 / 159667200};
+constexpr std::array<double, 9> kAdamsMoulton = {-1.0 / 2,       -1.0 / 12,          -1.0 / 24,
+                                                 -19.0 / 720,    -3.0 / 160,         -863.0 / 60480,
                                                  -275.0 / 24192, -33953.0 / 3628800, -8183.0 / 1036800};
 
 // Equal to 2 units of roundoff of the larger magnitude (the series are derived in long double
@@ -96,7 +103,8 @@ double max_formula_residual(int degree) {
       r += c.position[8 - j + 1][m] * a[m];
       w += c.velocity[8 - j][m] * a[m];
     }
-    worst = std::max({worst, std::abs(h * h * r - x(t0 + j * h)) / x(t0 + j * h), std::abs(h * w - v(t0 + j * h)) / v(t0 + j * h)});
+    worst = std::max(
+        {worst, std::abs(h * h * r - x(t0 + j * h)) / x(t0 + j * h), std::abs(h * w - v(t0 + j * h)) / v(t0 + j * h)});
   }
   double predicted = s2[9], corrected = s2[9];
   for (int m = 0; m < 9; ++m) {
@@ -200,7 +208,8 @@ constexpr double kDriftBound12 = 5e-10, kDriftBound13 = 6e-12;
 
 TEST(GaussJacksonConservation, EnergyAndAngularMomentumOver1e4Orbits) {
   const test::ConservationRun loose = run_1e4_orbits(1e-12), tight = run_1e4_orbits(1e-13);
-  const test::Drift dl = test::two_body_drift(loose.first, loose.last), dt = test::two_body_drift(tight.first, tight.last);
+  const test::Drift dl = test::two_body_drift(loose.first, loose.last),
+                    dt = test::two_body_drift(tight.first, tight.last);
   std::printf("1e4 orbits: tol 1e-12 |dE/E| %.2e |dh|/h %.2e; tol 1e-13 |dE/E| %.2e |dh|/h %.2e\n", dl.energy,
               dl.angular_momentum, dt.energy, dt.angular_momentum);
   EXPECT_TRUE(test::drift_below(dl, kDriftBound12));

@@ -30,7 +30,9 @@ const ff::GravityField& egm96() {
 // Points in the shell 1.0..1.3 R_E, uniform on the sphere, plus the exact poles and the equator.
 std::vector<Vec3> points(std::size_t count, std::uint64_t seed) {
   std::mt19937_64 engine(seed);
-  const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(engine() >> 11) * 0x1.0p-53; };
+  const auto uniform = [&](double lo, double hi) {
+    return lo + (hi - lo) * static_cast<double>(engine() >> 11) * 0x1.0p-53;
+  };
   std::vector<Vec3> p = {{0.0, 0.0, 1.1}, {0.0, 0.0, -1.02}, {1.05, 0.0, 0.0}};
   while (p.size() < count) {
     const double r = uniform(1.0, 1.3), sin_lat = uniform(-1.0, 1.0), lon = uniform(-3.14159, 3.14159);
@@ -42,7 +44,9 @@ std::vector<Vec3> points(std::size_t count, std::uint64_t seed) {
 }
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-bool same_bits(const Vec3& a, const Vec3& b) { return same_bits(a.x(), b.x()) && same_bits(a.y(), b.y()) && same_bits(a.z(), b.z()); }
+bool same_bits(const Vec3& a, const Vec3& b) {
+  return same_bits(a.x(), b.x()) && same_bits(a.y(), b.y()) && same_bits(a.z(), b.z());
+}
 
 // The check shared by the real tests and the perturbed-input test: every batched value has the
 // bits of the single-satellite evaluation of the same point. Returns the number of mismatches.
@@ -76,8 +80,8 @@ TEST(GravityBatch, FixedFrameBatchHasTheBitsOfSingleEvaluations) {
         const auto p = points(n, 100 + n);
         std::vector<SphericalHarmonicGravity::FixedValue> out(n);
         model.evaluate_fixed_batch(p, out);
-        EXPECT_EQ(mismatches(model, p, out), 0u) << "degree " << degree << " order " << order << " lanes "
-                                                 << model.lane_count() << " satellites " << n;
+        EXPECT_EQ(mismatches(model, p, out), 0u)
+            << "degree " << degree << " order " << order << " lanes " << model.lane_count() << " satellites " << n;
       }
     }
   }

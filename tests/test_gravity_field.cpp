@@ -27,7 +27,7 @@ struct Published {
   double value;
 };
 constexpr Published kPublished[] = {
-    {2, 0, false, -0.484165371736e-3}, {2, 2, false, 0.243914352398e-5}, {2, 2, true, -0.140016683654e-5},
+    {2, 0, false, -0.484165371736e-3}, {2, 2, false, 0.243914352398e-5},  {2, 2, true, -0.140016683654e-5},
     {3, 0, false, 0.957254173792e-6},  {5, 3, false, -0.451955406071e-6}, {7, 1, true, 0.954336911867e-7},
 };
 
@@ -49,8 +49,7 @@ TEST(Egm96Asset, HeaderIsRead) {
 
 TEST(Egm96Asset, PublishedCoefficientsAreExact) {
   const ff::GravityField field = ff::read_gfc(kEgm96Path);
-  for (const Published& p : kPublished)
-    EXPECT_TRUE(matches_published(field, p)) << (p.sine ? "S" : "C") << p.n << p.m;
+  for (const Published& p : kPublished) EXPECT_TRUE(matches_published(field, p)) << (p.sine ? "S" : "C") << p.n << p.m;
   EXPECT_EQ(field.c_nm(0, 0), 1.0);
   EXPECT_EQ(field.c_nm(1, 0), 0.0);
   EXPECT_EQ(field.c_nm(1, 1), 0.0);
@@ -117,15 +116,9 @@ class TempDir {
 // Line 1..8 header, line 9 end_of_head, lines 10..19 the 10 coefficients (0,0)..(3,3).
 std::vector<std::string> small_file_lines() {
   std::vector<std::string> lines = {
-      "product_type gravity_field",
-      "modelname TEST",
-      "earth_gravity_constant 3.986004415e+14",
-      "radius 6378136.3",
-      "max_degree 3",
-      "errors no",
-      "norm fully_normalized",
-      "tide_system zero_tide",
-      "end_of_head =====",
+      "product_type gravity_field", "modelname TEST",        "earth_gravity_constant 3.986004415e+14",
+      "radius 6378136.3",           "max_degree 3",          "errors no",
+      "norm fully_normalized",      "tide_system zero_tide", "end_of_head =====",
   };
   for (int n = 0; n <= 3; ++n)
     for (int m = 0; m <= n; ++m) {
@@ -157,11 +150,12 @@ std::string join(const std::vector<std::string>& lines, bool final_newline = tru
   try {
     ff::read_gfc(file, degree);
   } catch (const ff::GfcError& e) {
-    const std::string expected_what = file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + e.message();
+    const std::string expected_what =
+        file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + e.message();
     if (e.line() != line || e.column() != column || e.message().find(fragment) == std::string::npos ||
         e.what() != expected_what)
-      return ::testing::AssertionFailure() << "got '" << e.what() << "', expected " << line << ":" << column << " with '"
-                                           << fragment << "'";
+      return ::testing::AssertionFailure()
+             << "got '" << e.what() << "', expected " << line << ":" << column << " with '" << fragment << "'";
     return ::testing::AssertionSuccess() << e.what();
   }
   return ::testing::AssertionFailure() << "no GfcError";

@@ -89,7 +89,8 @@ TEST_P(Contract, SamplingDoesNotChangeTheTrajectory) {
   const auto steps_dense = sampled(1, dense), steps_sparse = sampled(3, sparse), steps_once = sampled(270, once);
   ASSERT_EQ(dense.size(), 10u);
   ASSERT_EQ(sparse.size(), 10u);
-  for (std::size_t i = 0; i < dense.size(); ++i) EXPECT_TRUE(test::bitwise_equal(dense[i], sparse[i])) << "sample " << i;
+  for (std::size_t i = 0; i < dense.size(); ++i)
+    EXPECT_TRUE(test::bitwise_equal(dense[i], sparse[i])) << "sample " << i;
   EXPECT_TRUE(test::bitwise_equal(dense.back(), once.back()));
   EXPECT_EQ(steps_dense, steps_sparse);
   EXPECT_EQ(steps_dense, steps_once);

@@ -34,7 +34,9 @@ class Draw {
 };
 
 // |a - b| modulo 2 pi; both are reduced first so that the difference keeps the digits of angles < 2 pi.
-double angle_difference(double a_rad, double b_rad) { return std::abs(wrap_pi(wrap_two_pi(a_rad) - wrap_two_pi(b_rad))); }
+double angle_difference(double a_rad, double b_rad) {
+  return std::abs(wrap_pi(wrap_two_pi(a_rad) - wrap_two_pi(b_rad)));
+}
 
 // The largest error of `got` against `want`, each element divided by its tolerance (<= 1 passes).
 double element_mismatch(const KeplerElements& got, const KeplerElements& want) {
@@ -138,9 +140,9 @@ TEST(KeplerEdgeCases, ConventionsAndRoundTrips) {
     if (c.expected.i_rad == 0.0 || c.expected.i_rad == kPi) {
       EXPECT_EQ(back.raan_rad, 0.0);
     }
-    EXPECT_LE(element_mismatch(back, c.expected), 1.0) << "a " << back.a << " e " << back.e << " i " << back.i_rad
-                                                       << " node " << back.raan_rad << " w " << back.argp_rad << " M "
-                                                       << back.mean_anomaly_rad;
+    EXPECT_LE(element_mismatch(back, c.expected), 1.0)
+        << "a " << back.a << " e " << back.e << " i " << back.i_rad << " node " << back.raan_rad << " w "
+        << back.argp_rad << " M " << back.mean_anomaly_rad;
     EXPECT_LE(state_mismatch(elements_to_state(back), state, c.in.e), 1.0);
   }
 }
@@ -283,15 +285,16 @@ bool vallado_2_6_matches(const CartesianState& s) {
 KeplerElements vallado_2_6_elements(double nu_deg) {
   const double e = 0.83285, p_km = 11067.790, nu = nu_deg * units::deg;
   const double ecc_anomaly = std::atan2(std::sqrt(1.0 - e * e) * std::sin(nu), e + std::cos(nu));
-  return {p_km / (1.0 - e * e), e, 87.87 * units::deg, 227.89 * units::deg, 53.38 * units::deg,
-          ecc_anomaly - e * std::sin(ecc_anomaly)};
+  return {p_km / (1.0 - e * e), e,
+          87.87 * units::deg,   227.89 * units::deg,
+          53.38 * units::deg,   ecc_anomaly - e * std::sin(ecc_anomaly)};
 }
 
 TEST(KeplerVallado, Example2_6) {
   const double mu_km3_s2 = 398600.4418;
   const CartesianState s = elements_to_state(vallado_2_6_elements(92.335), mu_km3_s2);
-  std::printf("Vallado 2-6: r = (%.6f, %.6f, %.6f) km, v = (%.9f, %.9f, %.9f) km/s\n", s.r.x(), s.r.y(), s.r.z(), s.v.x(),
-              s.v.y(), s.v.z());
+  std::printf("Vallado 2-6: r = (%.6f, %.6f, %.6f) km, v = (%.9f, %.9f, %.9f) km/s\n", s.r.x(), s.r.y(), s.r.z(),
+              s.v.x(), s.v.y(), s.v.z());
   EXPECT_TRUE(vallado_2_6_matches(s));
   const KeplerElements back = state_to_elements(s, mu_km3_s2);
   EXPECT_LE(element_mismatch(back, vallado_2_6_elements(92.335)), 1.0);
@@ -303,7 +306,8 @@ TEST(KeplerErrors, NonEllipticInputsThrow) {
   EXPECT_THROW(elements_to_state({1.0, 1.0, 0.0, 0.0, 0.0, 0.0}), std::domain_error);
   EXPECT_THROW(elements_to_state({-1.0, 0.1, 0.0, 0.0, 0.0, 0.0}), std::domain_error);
   EXPECT_THROW(state_to_elements({Vec3(1.0, 0.0, 0.0), Vec3(0.0, 1.5, 0.0)}), std::domain_error);  // e = 1.25
-  EXPECT_THROW(state_to_elements({Vec3(1.0, 0.0, 0.0), Vec3(0.0, std::sqrt(2.0), 0.0)}), std::domain_error);  // parabola
+  EXPECT_THROW(state_to_elements({Vec3(1.0, 0.0, 0.0), Vec3(0.0, std::sqrt(2.0), 0.0)}),
+               std::domain_error);  // parabola
 }
 
 }  // namespace

@@ -16,7 +16,8 @@ namespace {
 
 std::string tandem() {
   return "title = \"limits\"\n[model]\ngravity = \"j2\"\n[thrust]\nepsilon = 1e-6\nthrusters = \"all\"\n"
-         "[formation]\nsatellites = 2\na_km = 7000.0\ne = 0.01\ni_deg = 30.0\n[run]\nduration_tu = 10.0\nsample_tu = 0.5\n";
+         "[formation]\nsatellites = 2\na_km = 7000.0\ne = 0.01\ni_deg = 30.0\n[run]\nduration_tu = 10.0\nsample_tu = "
+         "0.5\n";
 }
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
@@ -36,7 +37,8 @@ void expect_refused(const std::string& command, const std::vector<BadCase>& case
     TempDir dir;
     write_text(dir / "s.toml", c.text);
     const auto out = dir / (command == "render" ? "out.mp4" : "out");
-    const auto r = run_formflight(command + " '" + (dir / "s.toml").string() + "' --out '" + out.string() + "' --quiet" + extra);
+    const auto r =
+        run_formflight(command + " '" + (dir / "s.toml").string() + "' --out '" + out.string() + "' --quiet" + extra);
     EXPECT_EQ(r.exit_code, 2) << c.what << ": " << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.what << ": " << r.err;
     EXPECT_FALSE(std::filesystem::exists(out)) << c.what;
@@ -45,33 +47,44 @@ void expect_refused(const std::string& command, const std::vector<BadCase>& case
 
 TEST(LimitsInputs, AbsurdScenarioValuesExitTwo) {
   const std::string s = tandem();
-  expect_refused("run", {
-      {"duration NaN", replaced(s, "duration_tu = 10.0", "duration_tu = nan"), "s.toml:13:15: run.duration_tu: must be finite"},
-      {"duration inf", replaced(s, "duration_tu = 10.0", "duration_tu = inf"), "must be finite"},
-      {"duration 1e300", replaced(s, "duration_tu = 10.0", "duration_tu = 1e300"), "run.duration_tu: at most 1e7 tu"},
-      {"duration 1e300 days", replaced(s, "duration_tu = 10.0", "duration_days = 1e300"), "run.duration_days: at most 1e7 tu"},
-      {"duration negative", replaced(s, "duration_tu = 10.0", "duration_tu = -1"), "must be positive"},
-      {"sample zero", replaced(s, "sample_tu = 0.5", "sample_tu = 0"), "run.sample_tu: must be positive"},
-      {"sample tiny", replaced(s, "sample_tu = 0.5", "sample_tu = 1e-300"), "samples; at most 1e8"},
-      {"sample NaN", replaced(s, "sample_tu = 0.5", "sample_tu = nan"), "run.sample_tu: must be finite"},
-      {"satellites zero", replaced(s, "satellites = 2", "satellites = 0"), "formation.satellites: must be in [1, 1000]"},
-      {"satellites huge", replaced(s, "satellites = 2", "satellites = 100000000"), "must be in [1, 1000]"},
-      {"satellites 2^63", replaced(s, "satellites = 2", "satellites = 9223372036854775807"), "must be in [1, 1000]"},
-      {"epsilon NaN", replaced(s, "epsilon = 1e-6", "epsilon = nan"), "thrust.epsilon: must be finite"},
-      {"epsilon inf", replaced(s, "epsilon = 1e-6", "epsilon = -inf"), "thrust.epsilon: must be finite"},
-      {"epsilon absurd", replaced(s, "epsilon = 1e-6", "epsilon = 1e10"), "thrust.epsilon: coefficient 1e+10 is outside [-10, 10]"},
-      {"term absurd", replaced(s, "epsilon = 1e-6", "terms = [[1, 1e-6], [2, 1e30]]"), "thrust.terms[1]: coefficient"},
-      {"power absurd", replaced(s, "epsilon = 1e-6", "epsilon = 1e-6\npower = 1e300"), "thrust.power: power n = 1e+300 is outside"},
-      {"tolerance NaN", s + "[integrator]\ntolerance = nan\n", "integrator.tolerance: must be finite"},
-      {"tolerance zero", s + "[integrator]\ntolerance = 0.0\n", "integrator.tolerance: must be in (0, 1e-3]"},
-      {"tolerance absurd", s + "[integrator]\ntolerance = 1e300\n", "integrator.tolerance: must be in (0, 1e-3]"},
-      {"tolerance negative", s + "[integrator]\ntolerance = -1e-12\n", "must be in (0, 1e-3]"},
-  });
+  expect_refused(
+      "run",
+      {
+          {"duration NaN", replaced(s, "duration_tu = 10.0", "duration_tu = nan"),
+           "s.toml:13:15: run.duration_tu: must be finite"},
+          {"duration inf", replaced(s, "duration_tu = 10.0", "duration_tu = inf"), "must be finite"},
+          {"duration 1e300", replaced(s, "duration_tu = 10.0", "duration_tu = 1e300"),
+           "run.duration_tu: at most 1e7 tu"},
+          {"duration 1e300 days", replaced(s, "duration_tu = 10.0", "duration_days = 1e300"),
+           "run.duration_days: at most 1e7 tu"},
+          {"duration negative", replaced(s, "duration_tu = 10.0", "duration_tu = -1"), "must be positive"},
+          {"sample zero", replaced(s, "sample_tu = 0.5", "sample_tu = 0"), "run.sample_tu: must be positive"},
+          {"sample tiny", replaced(s, "sample_tu = 0.5", "sample_tu = 1e-300"), "samples; at most 1e8"},
+          {"sample NaN", replaced(s, "sample_tu = 0.5", "sample_tu = nan"), "run.sample_tu: must be finite"},
+          {"satellites zero", replaced(s, "satellites = 2", "satellites = 0"),
+           "formation.satellites: must be in [1, 1000]"},
+          {"satellites huge", replaced(s, "satellites = 2", "satellites = 100000000"), "must be in [1, 1000]"},
+          {"satellites 2^63", replaced(s, "satellites = 2", "satellites = 9223372036854775807"),
+           "must be in [1, 1000]"},
+          {"epsilon NaN", replaced(s, "epsilon = 1e-6", "epsilon = nan"), "thrust.epsilon: must be finite"},
+          {"epsilon inf", replaced(s, "epsilon = 1e-6", "epsilon = -inf"), "thrust.epsilon: must be finite"},
+          {"epsilon absurd", replaced(s, "epsilon = 1e-6", "epsilon = 1e10"),
+           "thrust.epsilon: coefficient 1e+10 is outside [-10, 10]"},
+          {"term absurd", replaced(s, "epsilon = 1e-6", "terms = [[1, 1e-6], [2, 1e30]]"),
+           "thrust.terms[1]: coefficient"},
+          {"power absurd", replaced(s, "epsilon = 1e-6", "epsilon = 1e-6\npower = 1e300"),
+           "thrust.power: power n = 1e+300 is outside"},
+          {"tolerance NaN", s + "[integrator]\ntolerance = nan\n", "integrator.tolerance: must be finite"},
+          {"tolerance zero", s + "[integrator]\ntolerance = 0.0\n", "integrator.tolerance: must be in (0, 1e-3]"},
+          {"tolerance absurd", s + "[integrator]\ntolerance = 1e300\n", "integrator.tolerance: must be in (0, 1e-3]"},
+          {"tolerance negative", s + "[integrator]\ntolerance = -1e-12\n", "must be in (0, 1e-3]"},
+      });
 }
 
 TEST(LimitsInputs, BrokenGravityFilesExitTwo) {
   const std::string field = read_text(std::string(FORMFLIGHT_ASSET_DIR) + "/gravity/egm96_to36.gfc");
-  const std::string s = replaced(tandem(), "gravity = \"j2\"", "gravity = \"harmonics\"\nfield = \"f.gfc\"\ndegree = 8");
+  const std::string s =
+      replaced(tandem(), "gravity = \"j2\"", "gravity = \"harmonics\"\nfield = \"f.gfc\"\ndegree = 8");
   struct FieldCase {
     std::string what, gfc, message;
   };
@@ -79,14 +92,16 @@ TEST(LimitsInputs, BrokenGravityFilesExitTwo) {
       {"truncated", field.substr(0, 20000), "f.gfc:336:42: file truncated inside a coefficient line"},
       {"empty", "", "f.gfc:1:1: missing end_of_head"},
       {"malformed number", replaced(field, "-4.84165371736e-04", "-4.84.165e-04"), "f.gfc:25:19: malformed number"},
-      {"huge max_degree", replaced(field, "max_degree                36", "max_degree 2000000000"), "f.gfc:15:12: max_degree 2000000000 out of range"},
+      {"huge max_degree", replaced(field, "max_degree                36", "max_degree 2000000000"),
+       "f.gfc:15:12: max_degree 2000000000 out of range"},
       {"missing row", replaced(field, "gfc    7    3", "gfc    7    9"), "f.gfc"},
   };
   for (const FieldCase& c : cases) {
     TempDir dir;
     write_text(dir / "s.toml", s);
     write_text(dir / "f.gfc", c.gfc);
-    const auto r = run_formflight("run '" + (dir / "s.toml").string() + "' --out '" + (dir / "out").string() + "' --quiet");
+    const auto r =
+        run_formflight("run '" + (dir / "s.toml").string() + "' --out '" + (dir / "out").string() + "' --quiet");
     EXPECT_EQ(r.exit_code, 2) << c.what << ": " << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.what << ": " << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "out")) << c.what;
@@ -95,9 +110,11 @@ TEST(LimitsInputs, BrokenGravityFilesExitTwo) {
   TempDir dir;
   write_text(dir / "s.toml", replaced(s, "degree = 8", "degree = 40"));
   write_text(dir / "f.gfc", field);
-  const auto r = run_formflight("run '" + (dir / "s.toml").string() + "' --out '" + (dir / "out").string() + "' --quiet");
+  const auto r =
+      run_formflight("run '" + (dir / "s.toml").string() + "' --out '" + (dir / "out").string() + "' --quiet");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("s.toml:5:10: model.degree: 40 exceeds the field file's maximum degree 36"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("s.toml:5:10: model.degree: 40 exceeds the field file's maximum degree 36"), std::string::npos)
+      << r.err;
 }
 
 TEST(LimitsInputs, AbsurdRenderOptionsExitTwo) {
@@ -129,7 +146,8 @@ TEST(LimitsInputs, EveryRenderOutputNeedsForceToBeReplaced) {
   write_text(dir / "old.csv", "previous\n");
   std::filesystem::create_directories(dir / "frames");
   write_text(dir / "frames" / "keep.txt", "previous\n");
-  const std::string base = "render " + quoted(dir / "s.toml") + " --out " + quoted(dir / "v.mp4") + " --size 64x64 --frames 2 --quiet";
+  const std::string base =
+      "render " + quoted(dir / "s.toml") + " --out " + quoted(dir / "v.mp4") + " --size 64x64 --frames 2 --quiet";
   const auto a = run_formflight(base + " --timeseries " + quoted(dir / "old.csv"));
   EXPECT_EQ(a.exit_code, 2);
   EXPECT_NE(a.err.find("old.csv: output exists (use --force to overwrite)"), std::string::npos) << a.err;
@@ -147,7 +165,8 @@ TEST(LimitsInputs, CheckRejectsAnAcceptedValue) {
   // Designed to fail: a sane scenario is not refused, so expect_refused's checks can fail.
   TempDir dir;
   write_text(dir / "s.toml", tandem());
-  const auto r = run_formflight("run '" + (dir / "s.toml").string() + "' --out '" + (dir / "out").string() + "' --quiet");
+  const auto r =
+      run_formflight("run '" + (dir / "s.toml").string() + "' --out '" + (dir / "out").string() + "' --quiet");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "timeseries.csv"));
 }

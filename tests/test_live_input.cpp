@@ -43,8 +43,8 @@ TEST(LiveInput, EveryEventKindDecodesAndRoundTrips) {
   EXPECT_TRUE(decodes_to("text \"1e-6\"", InputEvent::typed("1e-6")));
   EXPECT_TRUE(decodes_to("text \"\xce\xb5 \xe2\x86\x92\"", InputEvent::typed("\xce\xb5 \xe2\x86\x92")));  // "ε →"
   EXPECT_TRUE(decodes_to("key press page_up", InputEvent::key_down(OverlayKey::page_up)));
-  EXPECT_TRUE(decodes_to("text \"a\\\"b\\\\\"", InputEvent::typed("a\"b\\")));  // escapes as in replay files
-  EXPECT_TRUE(decodes_to("mouse\tmove 1 2  # a comment", InputEvent::move(1, 2)));   // the replay syntax: tabs, comments
+  EXPECT_TRUE(decodes_to("text \"a\\\"b\\\\\"", InputEvent::typed("a\"b\\")));      // escapes as in replay files
+  EXPECT_TRUE(decodes_to("mouse\tmove 1 2  # a comment", InputEvent::move(1, 2)));  // the replay syntax: tabs, comments
   // Every key name (the replay parser's, the page's spelling) reads back as itself.
   for (int k = 0; k <= static_cast<int>(OverlayKey::super); ++k) {
     const auto key = static_cast<OverlayKey>(k);
@@ -60,14 +60,49 @@ TEST(LiveInput, DecodeCheckRejectsAWrongEvent) {
 }
 
 TEST(LiveInput, MalformedLinesAreRejected) {
-  for (const char* bad : {
-           "", "   ", "mouse", "mouse move", "mouse move 1", "mouse move 1 2 3", "mouse move x 2", "mouse move 1 2e",
-           "mouse move nan 0", "mouse move inf 0", "mouse move 0x10 0", "mouse move 1,5 0", "mouse move 200000 0",
-           "mouse press", "mouse press thumb", "mouse push left", "mouse press left now", "wheel", "wheel a",
-           "wheel 1 2 3", "wheel 101", "key press", "key press f1", "key hold tab", "key press TAB", "text",
-           "text 1e-6", "text \"\"", "text \"abc", "text \"a\"b", "text \"a\" \"b\"", "text \"a\\\"", "text \"a\\b\"", "text \"tab\there\"",
-           "text \"\x01\"", "text \"\xff\"", "text \"\xc0\xaf\"", "text \"\xed\xa0\x80\"", "text \"\xe2\x82\"",
-           "Mouse move 1 2", "click \"Epsilon\"", "set thrust.epsilon 1", "key press page-up"}) {
+  for (const char* bad : {"",
+                          "   ",
+                          "mouse",
+                          "mouse move",
+                          "mouse move 1",
+                          "mouse move 1 2 3",
+                          "mouse move x 2",
+                          "mouse move 1 2e",
+                          "mouse move nan 0",
+                          "mouse move inf 0",
+                          "mouse move 0x10 0",
+                          "mouse move 1,5 0",
+                          "mouse move 200000 0",
+                          "mouse press",
+                          "mouse press thumb",
+                          "mouse push left",
+                          "mouse press left now",
+                          "wheel",
+                          "wheel a",
+                          "wheel 1 2 3",
+                          "wheel 101",
+                          "key press",
+                          "key press f1",
+                          "key hold tab",
+                          "key press TAB",
+                          "text",
+                          "text 1e-6",
+                          "text \"\"",
+                          "text \"abc",
+                          "text \"a\"b",
+                          "text \"a\" \"b\"",
+                          "text \"a\\\"",
+                          "text \"a\\b\"",
+                          "text \"tab\there\"",
+                          "text \"\x01\"",
+                          "text \"\xff\"",
+                          "text \"\xc0\xaf\"",
+                          "text \"\xed\xa0\x80\"",
+                          "text \"\xe2\x82\"",
+                          "Mouse move 1 2",
+                          "click \"Epsilon\"",
+                          "set thrust.epsilon 1",
+                          "key press page-up"}) {
     EXPECT_THROW(decode_input_line(bad), InputDecodeError) << "accepted: " << bad;
   }
 }
@@ -94,7 +129,7 @@ TEST(LiveInput, SizeLimitsAreEnforced) {
   std::string body;
   for (std::size_t i = 0; i < kMaxInputEvents; ++i) body += "wheel 1\n";
   EXPECT_EQ(decode_input_body(body).size(), kMaxInputEvents);
-  EXPECT_THROW(decode_input_body(body + "wheel 1\n"), InputDecodeError);  // one event too many
+  EXPECT_THROW(decode_input_body(body + "wheel 1\n"), InputDecodeError);                         // one event too many
   EXPECT_THROW(decode_input_body(std::string(kMaxInputBodyBytes + 1, '\n')), InputDecodeError);  // too many bytes
   EXPECT_NO_THROW(decode_input_body(std::string(kMaxInputBodyBytes, '\n')));
   const std::string long_move = "mouse move 1 " + std::string(kMaxInputLineBytes, '0');

@@ -172,7 +172,8 @@ TEST(LiveServer, VanishedClientCostsNothing) {
     a.sin_port = htons(static_cast<std::uint16_t>(f.server->port()));
     a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
     ASSERT_EQ(::connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
-    const std::string request = "GET /frame?after=0 HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(f.server->port()) + "\r\n\r\n";
+    const std::string request =
+        "GET /frame?after=0 HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(f.server->port()) + "\r\n\r\n";
     ASSERT_EQ(::send(s, request.data(), request.size(), 0), static_cast<ssize_t>(request.size()));
     ::close(s);
   }

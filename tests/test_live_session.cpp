@@ -62,7 +62,8 @@ std::vector<std::string> replayed_hashes(const fs::path& recording, const fs::pa
   o.force = true;
   const ReplayResult result = run_replay(timeline, o);
   std::vector<std::string> hashes;
-  for (const ReplayFrameHash& f : result.frames) hashes.push_back("sim " + hash_hex(f.sim) + " image " + hash_hex(f.image));
+  for (const ReplayFrameHash& f : result.frames)
+    hashes.push_back("sim " + hash_hex(f.sim) + " image " + hash_hex(f.image));
   return hashes;
 }
 
@@ -76,7 +77,8 @@ std::vector<render::InputEvent> drag(const render::WidgetRect& rect, double from
   const float y = rect.centre_y();
   std::vector<render::InputEvent> events{render::InputEvent::move(rect.slider_x(from), y),
                                          render::InputEvent::press(render::MouseButton::left)};
-  for (int i = 1; i <= steps; ++i) events.push_back(render::InputEvent::move(rect.slider_x(from + (to - from) * i / steps), y));
+  for (int i = 1; i <= steps; ++i)
+    events.push_back(render::InputEvent::move(rect.slider_x(from + (to - from) * i / steps), y));
   events.push_back(render::InputEvent::release(render::MouseButton::left));
   return events;
 }
@@ -101,7 +103,8 @@ class LiveRecordingReplay : public ::testing::Test {
       if (!widget) return;
       const auto rect = session.widget_rect(widget);
       ASSERT_TRUE(rect) << widget;
-      EXPECT_GT(session.inbox().push(frame.frame == 2 ? drag(*rect, 0.25, 0.75, 5) : drag(*rect, 0.55, 0.5, 3)), 0u);  // its request number
+      EXPECT_GT(session.inbox().push(frame.frame == 2 ? drag(*rect, 0.25, 0.75, 5) : drag(*rect, 0.55, 0.5, 3)),
+                0u);  // its request number
     });
     const std::atomic<bool> stop{false};
     frames_ = session.run(stop).frames;
@@ -136,8 +139,8 @@ TEST_F(LiveRecordingReplay, ReplayGivesTheSessionsHashes) {
     if (session_hashes_[q] != replay[q])
       first_difference = "frame " + std::to_string(q) + ": session " + session_hashes_[q] + ", replay " + replay[q];
   EXPECT_TRUE(same_hashes(session_hashes_, replay)) << first_difference << "\n" << recording_;
-  std::printf("live session %zu frames, replay %zu frames: sim and image hashes %s\n", session_hashes_.size(), replay.size(),
-              session_hashes_ == replay ? "all equal" : "differ");
+  std::printf("live session %zu frames, replay %zu frames: sim and image hashes %s\n", session_hashes_.size(),
+              replay.size(), session_hashes_ == replay ? "all equal" : "differ");
   // The sim hashes move: the changes took effect (a frozen or unchanged run would not test much).
   EXPECT_NE(session_hashes_.front(), session_hashes_.back());
 }

@@ -4,10 +4,10 @@
 // refresh with FORMFLIGHT_UPDATE_GOLDEN=1 and review the images.
 #include <gtest/gtest.h>
 
-#include <memory>
-#include <stdexcept>
 #include <algorithm>
 #include <cstring>
+#include <memory>
+#include <stdexcept>
 
 #include "render/gl_context.hpp"
 #include "test_overlay_support.hpp"
@@ -51,8 +51,10 @@ TEST_F(OverlayGolden, SameInputGivesTheSamePixels) {
 
 // Blanks the pixels a window covers (with one pixel around it for the anti-aliased border).
 void blank(RgbaImage& image, const WidgetRect& r) {
-  for (int y = std::max(0, static_cast<int>(r.y_min) - 1); y < std::min(image.height, static_cast<int>(r.y_max) + 2); ++y)
-    for (int x = std::max(0, static_cast<int>(r.x_min) - 1); x < std::min(image.width, static_cast<int>(r.x_max) + 2); ++x)
+  for (int y = std::max(0, static_cast<int>(r.y_min) - 1); y < std::min(image.height, static_cast<int>(r.y_max) + 2);
+       ++y)
+    for (int x = std::max(0, static_cast<int>(r.x_min) - 1); x < std::min(image.width, static_cast<int>(r.x_max) + 2);
+         ++x)
       std::memset(&image.rgba[(static_cast<std::size_t>(y) * image.width + x) * 4], 0, 4);
 }
 
@@ -82,7 +84,8 @@ TEST_F(OverlayGolden, AnotherEpsilonShownFailsTheComparison) {
   std::printf("epsilon 2e-6 instead of 1e-6: worst tile RMS %.1f levels\n", rms);
   EXPECT_FALSE(matches_golden(b, a));
   if (golden_update_requested()) return;  // never store the perturbed frame as the baseline
-  EXPECT_NONFATAL_FAILURE(expect_matches_golden("overlay_frame", b, "overlay_frame_epsilon_2e-6"), "candidate written to");
+  EXPECT_NONFATAL_FAILURE(expect_matches_golden("overlay_frame", b, "overlay_frame_epsilon_2e-6"),
+                          "candidate written to");
 }
 
 // The fallback: without the font the overlay still draws, with ImGui's built-in font and a warning.

@@ -112,7 +112,8 @@ bool is_epsilon_change(const std::vector<FrameChange>& changes, double epsilon) 
       changes[0].change.thrust_terms->size() != 1)
     return false;
   const PowerTerm& term = changes[0].change.thrust_terms->front();
-  return term.power == 1.0 && term.coefficient == epsilon && changes[0].change.thrusters.empty() && !changes[0].change.gravity;
+  return term.power == 1.0 && term.coefficient == epsilon && changes[0].change.thrusters.empty() &&
+         !changes[0].change.gravity;
 }
 
 TEST_F(OverlayInput, DraggingEpsilonChangesItByTheDraggedDecades) {
@@ -226,7 +227,7 @@ TEST_F(OverlayInput, PowerNZeroIsRefusedAndOtherPowersApplied) {
     overlay.mouse_move(1.0f, 1.0f);
     return play(scene);
   };
-  EXPECT_TRUE(drag_power(0.5).empty());  // n = 0: no force, refused
+  EXPECT_TRUE(drag_power(0.5).empty());                            // n = 0: no force, refused
   const std::vector<FrameChange> changes = drag_power(5.0 / 6.0);  // n = 2
   ASSERT_EQ(changes.size(), 1u);
   ASSERT_TRUE(changes[0].change.thrust_terms.has_value());

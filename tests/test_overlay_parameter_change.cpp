@@ -23,8 +23,9 @@ SimulationSetup tandem_setup(const std::string& method) {
   s.gravity.field_path = std::string(FORMFLIGHT_ASSET_DIR) + "/gravity/egm96_to36.gfc";
   s.gravity.degree = s.gravity.order = 8;
   s.thrust.terms = {{1.0, 1e-6}};
-  s.initial = test::state_from_elements({{a, 0.01, 30.0 * units::deg, 0.0, 0.0, 0.0},
-                                         {a + units::km_to_re(1.0), 0.01, 30.0 * units::deg, 0.0, units::pi, -units::pi}});
+  s.initial =
+      test::state_from_elements({{a, 0.01, 30.0 * units::deg, 0.0, 0.0, 0.0},
+                                 {a + units::km_to_re(1.0), 0.01, 30.0 * units::deg, 0.0, units::pi, -units::pi}});
   s.method = method;
   s.options.output_step_tu = 0.5;
   return s;

@@ -33,12 +33,15 @@ SimulationSetup setup_with_field(const std::string& field_path) {
   s.gravity.degree = s.gravity.order = 4;
   s.thrust.terms = {{1.0, 1e-6}};
   s.thrust.coupling = ThrustCoupling::pairwise;  // admits the power-2 law of the script
-  s.initial = test::state_from_elements({{a, 0.01, 30.0 * units::deg, 0.0, 0.0, 0.0},
-                                         {a + units::km_to_re(1.0), 0.01, 30.0 * units::deg, 0.0, units::pi, -units::pi}});
+  s.initial =
+      test::state_from_elements({{a, 0.01, 30.0 * units::deg, 0.0, 0.0, 0.0},
+                                 {a + units::km_to_re(1.0), 0.01, 30.0 * units::deg, 0.0, units::pi, -units::pi}});
   s.options.output_step_tu = frame_tu / per_frame;
   return s;
 }
-SimulationSetup tandem_setup() { return setup_with_field(std::string(FORMFLIGHT_ASSET_DIR) + "/gravity/egm96_to36.gfc"); }
+SimulationSetup tandem_setup() {
+  return setup_with_field(std::string(FORMFLIGHT_ASSET_DIR) + "/gravity/egm96_to36.gfc");
+}
 
 ParameterChange thrust(double epsilon, double power = 1.0) {
   ParameterChange c;
@@ -77,7 +80,8 @@ std::vector<Snapshot> drain(SnapshotProducer& producer, int max_sleep_us = 0, un
 bool same_terms(const std::vector<PowerTerm>& a, const std::vector<PowerTerm>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t k = 0; k < a.size(); ++k)
-    if (std::memcmp(&a[k].power, &b[k].power, sizeof(double)) || std::memcmp(&a[k].coefficient, &b[k].coefficient, sizeof(double)))
+    if (std::memcmp(&a[k].power, &b[k].power, sizeof(double)) ||
+        std::memcmp(&a[k].coefficient, &b[k].coefficient, sizeof(double)))
       return false;
   return true;
 }
@@ -126,11 +130,13 @@ TEST(OverlaySchedule, TheProducerAppliesChangesAsSimulationApplyAtTheIndex) {
   const std::vector<ScheduledChange> changes = script();
   ASSERT_EQ(produced.size(), 97u);
   for (long long k = 0; k < 97; ++k) {
-    const double t = static_cast<double>(k / per_frame) * frame_tu + static_cast<double>(k % per_frame) * (frame_tu / per_frame);
+    const double t =
+        static_cast<double>(k / per_frame) * frame_tu + static_cast<double>(k % per_frame) * (frame_tu / per_frame);
     ASSERT_EQ(sim.advance_to(t), RunStatus::ok);
     for (const ScheduledChange& c : changes)
       if (c.index == k) sim.apply(c.change);
-    EXPECT_TRUE(test::bitwise_equal(sim.state(), FormationState{produced[k].t_tu, produced[k].r, produced[k].v})) << "index " << k;
+    EXPECT_TRUE(test::bitwise_equal(sim.state(), FormationState{produced[k].t_tu, produced[k].r, produced[k].v}))
+        << "index " << k;
   }
 }
 
@@ -179,7 +185,8 @@ TEST(OverlaySchedule, AFailureOfTheSimulationThreadIsRethrownByNext) {
   test::TempDir dir;
   const std::filesystem::path field = dir / "field.gfc";
   std::filesystem::copy_file(std::string(FORMFLIGHT_ASSET_DIR) + "/gravity/egm96_to36.gfc", field);
-  SnapshotProducer producer(setup_with_field(field.string()), frame_tu, per_frame, frames, 1, {{50, gravity(GravityKind::harmonics)}});
+  SnapshotProducer producer(setup_with_field(field.string()), frame_tu, per_frame, frames, 1,
+                            {{50, gravity(GravityKind::harmonics)}});
   std::filesystem::remove(field);  // the thread is held by the queue of one near index 1
   std::size_t delivered = 0;
   try {

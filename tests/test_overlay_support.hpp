@@ -33,7 +33,8 @@ inline RenderSettings overlay_render_settings(int width, int height) {
 // ending at t = 20 tu (as the renderer's golden scene), with `epsilon` in force.
 class OverlayScene {
  public:
-  OverlayScene(GlContext& context, int width, int height, double epsilon = 1e-6, const RenderAssets& assets = default_render_assets())
+  OverlayScene(GlContext& context, int width, int height, double epsilon = 1e-6,
+               const RenderAssets& assets = default_render_assets())
       : renderer_(context, overlay_render_settings(width, height), assets),
         overlay_(context, OverlaySettings{width, height, 30.0, 1.0e5, 600}, assets) {
     for (int j = 0; j < 120; ++j) push(overlay_snapshot(20.0 - 7.3 * (119 - j) / 119.0, epsilon));

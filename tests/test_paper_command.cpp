@@ -25,13 +25,18 @@ namespace fs = std::filesystem;
 
 // The figures and their pixel sizes, as app/paper_figures.cpp draws them.
 const std::map<std::string, std::pair<int, int>>& expected_figures() {
-  static const std::map<std::string, std::pair<int, int>> figures = {
-      {"fig01_relative_motion_theta", {1400, 700}},   {"fig02_theta_full_vs_j2", {1200, 650}},
-      {"fig03_theta_full_vs_two_body", {1200, 650}},  {"fig04_theta_periods", {1200, 650}},
-      {"fig05_extreme_orbits", {1400, 700}},          {"fig06_eccentricities", {1200, 650}},
-      {"fig07_second_derivative_vs_power", {1200, 650}}, {"fig08_curves_full_xy", {1400, 700}},
-      {"fig09_curves_j2_xy", {1400, 700}},            {"fig10_curves_full_one_thruster_xy", {1400, 700}},
-      {"fig11_curves_full_xz", {1400, 700}},          {"fig12_triangle", {1400, 600}}};
+  static const std::map<std::string, std::pair<int, int>> figures = {{"fig01_relative_motion_theta", {1400, 700}},
+                                                                     {"fig02_theta_full_vs_j2", {1200, 650}},
+                                                                     {"fig03_theta_full_vs_two_body", {1200, 650}},
+                                                                     {"fig04_theta_periods", {1200, 650}},
+                                                                     {"fig05_extreme_orbits", {1400, 700}},
+                                                                     {"fig06_eccentricities", {1200, 650}},
+                                                                     {"fig07_second_derivative_vs_power", {1200, 650}},
+                                                                     {"fig08_curves_full_xy", {1400, 700}},
+                                                                     {"fig09_curves_j2_xy", {1400, 700}},
+                                                                     {"fig10_curves_full_one_thruster_xy", {1400, 700}},
+                                                                     {"fig11_curves_full_xz", {1400, 700}},
+                                                                     {"fig12_triangle", {1400, 600}}};
   return figures;
 }
 
@@ -40,7 +45,8 @@ class PaperQuick : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new test::TempDir;
-    result_ = new test::ProcessResult(test::run_formflight("paper --quick --out '" + (dir_->path() / "out").string() + "'"));
+    result_ =
+        new test::ProcessResult(test::run_formflight("paper --quick --out '" + (dir_->path() / "out").string() + "'"));
     md_ = new std::string(test::read_text(dir_->path() / "out" / "report.md"));
   }
   static void TearDownTestSuite() {
@@ -111,19 +117,20 @@ TEST_F(PaperQuick, ReportsHoldEveryTableRow) {
         "theta period (tu), 36x36 + Sun + Moon vs analytic", "theta period ratio, one thruster / two",
         "etilde (max - min)/mean, 36x36 + Sun + Moon", "triangle: mean pair distance, end / start"})
     EXPECT_NE(html.find(quantity), std::string::npos) << quantity;
-  for (const char* quantity : {"<Delta>/(a etilde) at theta = 0", "theta'' coefficient (theta'' = -c eps theta/(a etilde))",
-                               "theta period, 36x36 + Sun + Moon vs J2", "theta period, 36x36 + Sun + Moon vs two-body",
-                               "theta amplitude ratio, one thruster / two",
-                               "triangle: max \\|z\\| / max in-plane distance from the barycentre",
-                               "max separation (km), no thrust / eps = 1e-6 g"})
+  for (const char* quantity :
+       {"<Delta>/(a etilde) at theta = 0", "theta'' coefficient (theta'' = -c eps theta/(a etilde))",
+        "theta period, 36x36 + Sun + Moon vs J2", "theta period, 36x36 + Sun + Moon vs two-body",
+        "theta amplitude ratio, one thruster / two",
+        "triangle: max \\|z\\| / max in-plane distance from the barycentre",
+        "max separation (km), no thrust / eps = 1e-6 g"})
     EXPECT_EQ(row(quantity).size(), 8u) << quantity;
   for (const char* i : {"10", "30", "50", "70", "90"}) {
     const auto cells = row(i);
     ASSERT_EQ(cells.size(), 11u) << "inclination " << i;
     EXPECT_EQ(cells[1], "ok");
   }
-  for (const char* id : {"full_i30", "full_i30_one", "full_i10", "full_i90", "full_i30_nothrust", "triangle_j2", "j2_i30",
-                         "twobody_i30"})
+  for (const char* id : {"full_i30", "full_i30_one", "full_i10", "full_i90", "full_i30_nothrust", "triangle_j2",
+                         "j2_i30", "twobody_i30"})
     EXPECT_EQ(row(id).size(), 9u) << id;
   EXPECT_NE(md_->find("Every number is within its tolerance."), std::string::npos);
   // Every figure embedded in the HTML (it stands alone), linked from the Markdown.
@@ -132,7 +139,8 @@ TEST_F(PaperQuick, ReportsHoldEveryTableRow) {
        at = html.find("data:image/png;base64,", at + 1))
     ++embedded;
   EXPECT_EQ(embedded, expected_figures().size());
-  for (const auto& [name, size] : expected_figures()) EXPECT_NE(md_->find("(figures/" + name + ".png)"), std::string::npos);
+  for (const auto& [name, size] : expected_figures())
+    EXPECT_NE(md_->find("(figures/" + name + ".png)"), std::string::npos);
   const std::string timings = test::read_text(out() / "timings.json");
   EXPECT_NE(timings.find("\"wall_seconds\""), std::string::npos);
   EXPECT_EQ(md_->find("wall_seconds"), std::string::npos);  // report.md holds no wall times
@@ -154,8 +162,8 @@ TEST_F(PaperQuick, QuickRunsReproduceThePapersNumbers) {
     EXPECT_TRUE(paper::within(period, analytic, 0.05, true)) << model << ": " << period;
   }
   // Fig. 2: full field and J2 give the same theta "within plotting precision": 1 % in period.
-  EXPECT_TRUE(paper::within(ours("theta period, 36x36 + Sun + Moon vs J2"),
-                            ours("theta period (tu), J2 vs analytic"), 0.01, true));
+  EXPECT_TRUE(paper::within(ours("theta period, 36x36 + Sun + Moon vs J2"), ours("theta period (tu), J2 vs analytic"),
+                            0.01, true));
   // One thruster: period sqrt 2 longer in the harmonic theory, whose one-thruster form is the cruder
   // one (its period is 5-8 % long); 10 %, as in the report.
   EXPECT_TRUE(paper::within(ours("theta period ratio, one thruster / two"), std::sqrt(2.0), 0.10, true));
@@ -168,9 +176,11 @@ TEST_F(PaperQuick, QuickRunsReproduceThePapersNumbers) {
                             0.05, false));
   // The triangle keeps its size (10 %) and stays flat (the paper: out-of-plane motion <= 1 %).
   EXPECT_TRUE(paper::within(ours("triangle: mean pair distance, end / start"), 1.0, 0.10, true));
-  EXPECT_TRUE(paper::within(ours("triangle: max \\|z\\| / max in-plane distance from the barycentre"), 0.0, 0.01, false));
+  EXPECT_TRUE(
+      paper::within(ours("triangle: max \\|z\\| / max in-plane distance from the barycentre"), 0.0, 0.01, false));
   // 1e-6 g holds the pair: theta bounded by 0.1 rad; without thrust the pair separates.
-  EXPECT_TRUE(paper::within(ours("max \\|theta\\| (rad), eps = 1e-6 g over the run, 36x36 + Sun + Moon"), 0.0, 0.1, false));
+  EXPECT_TRUE(
+      paper::within(ours("max \\|theta\\| (rad), eps = 1e-6 g over the run, 36x36 + Sun + Moon"), 0.0, 0.1, false));
   EXPECT_GT(ours("max separation (km), no thrust / eps = 1e-6 g"), 5.0);
 }
 
@@ -182,7 +192,7 @@ TEST_F(PaperQuick, DesignedToFailPerturbedNumbersAreRejected) {
   EXPECT_FALSE(paper::within(0.80 * ours("theta period ratio, one thruster / two"), std::sqrt(2.0), 0.10, true));
   EXPECT_FALSE(paper::within(ours("etilde (max - min)/mean, 36x36 + Sun + Moon") + 0.1, 0.0, 0.05, false));
   EXPECT_FALSE(paper::within(1.542 * 1.001, 1.542, 5e-4, false));  // one part in 1000 of 1.542 is 1.5e-3
-  EXPECT_FALSE(paper::within(std::nan(""), 1.542, 5e-4, false));    // a missing row never passes
+  EXPECT_FALSE(paper::within(std::nan(""), 1.542, 5e-4, false));   // a missing row never passes
   // compare() marks a perturbed row as failing, and the report would say NO.
   EXPECT_FALSE(paper::compare("q", "1.711", 1.711, 1.711 * 1.1, 0.10 - 1e-9, true, "", "").pass);
 }

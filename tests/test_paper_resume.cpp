@@ -67,7 +67,8 @@ class PaperResume : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new test::TempDir;
-    reference_ = new test::ProcessResult(test::run_formflight("paper --quick --quiet --out " + test::quoted(dir_->path() / "ref")));
+    reference_ = new test::ProcessResult(
+        test::run_formflight("paper --quick --quiet --out " + test::quoted(dir_->path() / "ref")));
   }
   static void TearDownTestSuite() {
     delete reference_;
@@ -88,7 +89,8 @@ TEST_F(PaperResume, KilledAndResumedRunWritesTheSameReport) {
   const fs::path log1 = dir_->path() / "log1";
   bool hit = false;
   pid_t pid = test::spawn_formflight({"paper", "--quick", "--jobs", "2", "--out", out_arg}, log1);
-  int code = test::signal_when(pid, [&] { return occurrences(log1, "paper: done ") >= 1; }, 5ms, SIGKILL, hit);
+  int code = test::signal_when(
+      pid, [&] { return occurrences(log1, "paper: done ") >= 1; }, 5ms, SIGKILL, hit);
   ASSERT_TRUE(hit) << "the run ended before the first kill (exit " << code << ")";
   EXPECT_EQ(code, 128 + SIGKILL);
   ASSERT_FALSE(fs::exists(out / "report.md"));
@@ -132,7 +134,8 @@ TEST_F(PaperResume, KilledAndResumedRunWritesTheSameReport) {
   // Session 2: resumed, SIGTERM once two more experiments are done: exit 143 and the hint.
   const fs::path log2 = dir_->path() / "log2";
   pid = test::spawn_formflight({"paper", "--resume", out_arg, "--jobs", "2"}, log2);
-  code = test::signal_when(pid, [&] { return occurrences(log2, "paper: done ") >= 2; }, 5ms, SIGTERM, hit);
+  code = test::signal_when(
+      pid, [&] { return occurrences(log2, "paper: done ") >= 2; }, 5ms, SIGTERM, hit);
   ASSERT_TRUE(hit) << "the resumed run ended before the SIGTERM (exit " << code << ")";
   EXPECT_EQ(code, 128 + SIGTERM) << test::read_text(log2);
   EXPECT_NE(test::read_text(log2).find("continue with: formflight paper --resume " + out_arg), std::string::npos)
@@ -143,7 +146,8 @@ TEST_F(PaperResume, KilledAndResumedRunWritesTheSameReport) {
   // Session 3: SIGKILL while the figures are drawn (after the fifth figure line).
   const fs::path log3 = dir_->path() / "log3";
   pid = test::spawn_formflight({"paper", "--resume", out_arg, "--jobs", "2"}, log3);
-  code = test::signal_when(pid, [&] { return occurrences(log3, "paper: figure ") >= 5; }, 2ms, SIGKILL, hit);
+  code = test::signal_when(
+      pid, [&] { return occurrences(log3, "paper: figure ") >= 5; }, 2ms, SIGKILL, hit);
   ASSERT_TRUE(hit) << "the resumed run ended before the kill during the figures (exit " << code << ")";
   EXPECT_EQ(occurrences(log3, "resuming: 0 of"), 0) << test::read_text(log3);
 

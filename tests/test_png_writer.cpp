@@ -158,7 +158,8 @@ TEST(PngSequenceWriter, NamesFramesByPatternAndFirstIndex) {
   for (const Image& frame : frames) writer.write(frame.rgba.data());
   writer.finish();
   EXPECT_EQ(writer.frames_written(), 3);
-  EXPECT_EQ(names_in(dir.path()), (std::vector<std::string>{"frame_000007.png", "frame_000008.png", "frame_000009.png"}));
+  EXPECT_EQ(names_in(dir.path()),
+            (std::vector<std::string>{"frame_000007.png", "frame_000008.png", "frame_000009.png"}));
   for (int k = 0; k < 3; ++k) EXPECT_TRUE(decodes_to(read_text(writer.frame_path(7 + k)), frames[k])) << k;
   EXPECT_THROW(writer.write(frames[0].rgba.data()), std::logic_error);
 
@@ -201,8 +202,8 @@ TEST(PngSequenceWriter, RejectsBadPatternsIndicesAndSizes) {
     const PngSequenceWriter writer(dir / "missing", 16, 10);
     FAIL() << "no IoError";
   } catch (const IoError& e) {
-    EXPECT_EQ(std::string(e.what()), "PNG sequence: folder " + (dir / "missing").string() +
-                                         " does not exist or is not a directory");
+    EXPECT_EQ(std::string(e.what()),
+              "PNG sequence: folder " + (dir / "missing").string() + " does not exist or is not a directory");
   }
 }
 

@@ -41,12 +41,13 @@ TEST(RelativeMotion, MatchesThePapersLinearTheory) {
   const double e = 1e-3;
   double worst = 0.0;
   for (double theta : {-2 * e, -e, 0.0, e, 2 * e})
-    for (int i = 0; i < 24; ++i) worst = std::max(worst, linear_theory_deviation({e, theta, i * units::two_pi / 24}, a));
+    for (int i = 0; i < 24; ++i)
+      worst = std::max(worst, linear_theory_deviation({e, theta, i * units::two_pi / 24}, a));
   // The neglected terms are O(eps^2) a with eps = max(e, |theta|) = 2e-3, times a coefficient
   // of a few: allow 5 a eps^2 (0.14 km at 7000 km; the motion itself is ~14 km).
   EXPECT_LT(worst, 5.0 * a * (2 * e) * (2 * e));
-  std::printf("max deviation from the linear theory: %.3g km (motion amplitude %.3g km)\n",
-              units::re_to_km(worst), units::re_to_km(2 * a * e));
+  std::printf("max deviation from the linear theory: %.3g km (motion amplitude %.3g km)\n", units::re_to_km(worst),
+              units::re_to_km(2 * a * e));
 }
 
 TEST(RelativeMotion, DeviationShrinksQuadratically) {
@@ -70,8 +71,8 @@ TEST(RelativeMotion, DesignedToFailAWrongSignIsCaught) {
   KeplerElements eccentric{a, e, 0.5, 0.3, 0.0, 0.0};
   const auto s1 = elements_to_state(circular);
   const auto s2 = elements_to_state(eccentric);
-  const auto pair = pair_diagnostics(s1.r, s1.v, satellite_diagnostics(s1.r, s1.v), s2.r,
-                                     satellite_diagnostics(s2.r, s2.v));
+  const auto pair =
+      pair_diagnostics(s1.r, s1.v, satellite_diagnostics(s1.r, s1.v), s2.r, satellite_diagnostics(s2.r, s2.v));
   const double wrong_radial = +a * e;  // M = 0: the truth is -a e
   EXPECT_GT(std::abs(pair.hill.x() - wrong_radial), 5.0 * a * (2 * e) * (2 * e));
 }

@@ -15,9 +15,11 @@ namespace {
 
 std::string scenario(const std::string& method, double duration_tu, double sample_tu) {
   return "title = \"determinism\"\n[model]\ngravity = \"j2\"\n[thrust]\nepsilon = 1e-6\nthrusters = \"all\"\n"
-         "coupling = \"mean_direction\"\n[formation]\nsatellites = 3\na_km = 7000.0\ndelta_a_km = 1.0\ne = 0.01\ni_deg = 30.0\n"
+         "coupling = \"mean_direction\"\n[formation]\nsatellites = 3\na_km = 7000.0\ndelta_a_km = 1.0\ne = 0.01\ni_deg "
+         "= 30.0\n"
          "[integrator]\nmethod = \"" +
-         method + "\"\n[run]\nduration_tu = " + std::to_string(duration_tu) + "\nsample_tu = " + std::to_string(sample_tu) + "\n";
+         method + "\"\n[run]\nduration_tu = " + std::to_string(duration_tu) +
+         "\nsample_tu = " + std::to_string(sample_tu) + "\n";
 }
 
 // The bytes of every file of a folder, by name.
@@ -34,7 +36,9 @@ void run_is_reproducible(const std::string& method) {
   ASSERT_EQ(run_formflight("run " + s + " --out '" + (dir / "a").string() + "' --quiet").exit_code, 0);
   ASSERT_EQ(run_formflight("run " + s + " --out '" + (dir / "b").string() + "' --quiet").exit_code, 0);
   // A checkpoint every millisecond (hundreds of them): saving must not perturb a bit.
-  ASSERT_EQ(run_formflight("run " + s + " --out '" + (dir / "c").string() + "' --quiet --checkpoint-every 1e-3").exit_code, 0);
+  ASSERT_EQ(
+      run_formflight("run " + s + " --out '" + (dir / "c").string() + "' --quiet --checkpoint-every 1e-3").exit_code,
+      0);
   const std::string csv = read_text(dir / "a" / "timeseries.csv");
   EXPECT_GT(csv.size(), 50000u);
   EXPECT_TRUE(csv == read_text(dir / "b" / "timeseries.csv"));
@@ -76,9 +80,14 @@ TEST(Determinism, ComparisonSeesAnotherScenario) {
   TempDir dir;
   write_text(dir / "a.toml", scenario("dop853", 100.0, 0.5));
   write_text(dir / "b.toml", scenario("dop853", 100.0, 0.25));
-  ASSERT_EQ(run_formflight("run '" + (dir / "a.toml").string() + "' --out '" + (dir / "a").string() + "' --quiet").exit_code, 0);
-  ASSERT_EQ(run_formflight("run '" + (dir / "b.toml").string() + "' --out '" + (dir / "b").string() + "' --quiet").exit_code, 0);
-  EXPECT_NE(summary_without_wall_time(dir / "a" / "summary.json"), summary_without_wall_time(dir / "b" / "summary.json"));
+  ASSERT_EQ(
+      run_formflight("run '" + (dir / "a.toml").string() + "' --out '" + (dir / "a").string() + "' --quiet").exit_code,
+      0);
+  ASSERT_EQ(
+      run_formflight("run '" + (dir / "b.toml").string() + "' --out '" + (dir / "b").string() + "' --quiet").exit_code,
+      0);
+  EXPECT_NE(summary_without_wall_time(dir / "a" / "summary.json"),
+            summary_without_wall_time(dir / "b" / "summary.json"));
 }
 
 }  // namespace

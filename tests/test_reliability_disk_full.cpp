@@ -29,7 +29,8 @@ int lines(const std::string& text) {
 }
 
 // The folder holds exactly `names`, and the two previous outputs are unchanged.
-void expect_previous_outputs_intact(const std::filesystem::path& out, const std::string& csv, const std::string& summary) {
+void expect_previous_outputs_intact(const std::filesystem::path& out, const std::string& csv,
+                                    const std::string& summary) {
   EXPECT_EQ(file_names(out), (std::set<std::string>{"summary.json", "timeseries.csv"}));
   EXPECT_EQ(read_text(out / "timeseries.csv"), csv);
   EXPECT_EQ(read_text(out / "summary.json"), summary);
@@ -38,13 +39,15 @@ void expect_previous_outputs_intact(const std::filesystem::path& out, const std:
 TEST(DiskFull, RunFailsCleanlyWhenFilesCannotGrow) {
   TempDir dir;
   write_text(dir / "s.toml", tandem(20.0));
-  ASSERT_EQ(run_formflight("run '" + (dir / "s.toml").string() + "' --out '" + (dir / "out").string() + "' --quiet").exit_code, 0);
+  ASSERT_EQ(run_formflight("run '" + (dir / "s.toml").string() + "' --out '" + (dir / "out").string() + "' --quiet")
+                .exit_code,
+            0);
   const std::string csv = read_text(dir / "out" / "timeseries.csv"), summary = read_text(dir / "out" / "summary.json");
   // A longer run would make a 1 MB CSV; the limit allows 64 KiB per file.
   write_text(dir / "s.toml", tandem(2000.0));
   const auto log = dir / "log";
-  const int rc = wait_for(spawn_formflight({"run", (dir / "s.toml").string(), "--out", (dir / "out").string(), "--quiet", "--force",
-                                            "--checkpoint-every", "0"},
+  const int rc = wait_for(spawn_formflight({"run", (dir / "s.toml").string(), "--out", (dir / "out").string(),
+                                            "--quiet", "--force", "--checkpoint-every", "0"},
                                            log, 64 * 1024));
   EXPECT_EQ(rc, 1);
   const std::string message = read_text(log);
@@ -66,9 +69,11 @@ TEST(DiskFull, RunOnAFullTmpfsFailsCleanly) {
   write_text(dir / "short.toml", tandem(20.0));
   write_text(dir / "long.toml", tandem(2000.0));
   const auto out = mount_point / "out";
-  ASSERT_EQ(run_formflight("run '" + (dir / "short.toml").string() + "' --out '" + out.string() + "' --quiet").exit_code, 0);
+  ASSERT_EQ(
+      run_formflight("run '" + (dir / "short.toml").string() + "' --out '" + out.string() + "' --quiet").exit_code, 0);
   const std::string csv = read_text(out / "timeseries.csv"), summary = read_text(out / "summary.json");
-  const auto r = run_formflight("run '" + (dir / "long.toml").string() + "' --out '" + out.string() + "' --quiet --force");
+  const auto r =
+      run_formflight("run '" + (dir / "long.toml").string() + "' --out '" + out.string() + "' --quiet --force");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
@@ -78,13 +83,16 @@ TEST(DiskFull, RunOnAFullTmpfsFailsCleanly) {
 TEST(DiskFull, CheckpointedRunKeepsItsCheckpointAndResumesIdentically) {
   TempDir dir;
   write_text(dir / "s.toml", tandem(3000.0));
-  ASSERT_EQ(run_formflight("run '" + (dir / "s.toml").string() + "' --out '" + (dir / "reference").string() + "' --quiet").exit_code, 0);
+  ASSERT_EQ(
+      run_formflight("run '" + (dir / "s.toml").string() + "' --out '" + (dir / "reference").string() + "' --quiet")
+          .exit_code,
+      0);
   const auto out = dir / "out";
   const auto log = dir / "log";
   // A checkpoint every 2 ms; the CSV (1.2 MB) hits the 512 KiB limit half way.
-  const int rc = wait_for(spawn_formflight({"run", (dir / "s.toml").string(), "--out", out.string(), "--quiet", "--checkpoint-every",
-                                            "0.002"},
-                                           log, 512 * 1024));
+  const int rc = wait_for(spawn_formflight(
+      {"run", (dir / "s.toml").string(), "--out", out.string(), "--quiet", "--checkpoint-every", "0.002"}, log,
+      512 * 1024));
   EXPECT_EQ(rc, 1);
   const std::string message = read_text(log);
   EXPECT_EQ(lines(message), 1) << message;
@@ -95,7 +103,8 @@ TEST(DiskFull, CheckpointedRunKeepsItsCheckpointAndResumesIdentically) {
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_EQ(file_names(out), (std::set<std::string>{"summary.json", "timeseries.csv"}));
   EXPECT_TRUE(read_text(out / "timeseries.csv") == read_text(dir / "reference" / "timeseries.csv"));
-  EXPECT_EQ(summary_without_wall_time(out / "summary.json"), summary_without_wall_time(dir / "reference" / "summary.json"));
+  EXPECT_EQ(summary_without_wall_time(out / "summary.json"),
+            summary_without_wall_time(dir / "reference" / "summary.json"));
 }
 
 TEST(DiskFull, RenderFailsCleanlyAndLeavesNoPartialVideo) {
@@ -103,13 +112,15 @@ TEST(DiskFull, RenderFailsCleanlyAndLeavesNoPartialVideo) {
   write_text(dir / "s.toml", tandem(200.0));
   const auto video = dir / "movie.mp4";
   const std::string common = " --size 320x240 --frames 4 --quiet --no-overlay";
-  ASSERT_EQ(run_formflight("render '" + (dir / "s.toml").string() + "' --out '" + video.string() + "'" + common).exit_code, 0);
+  ASSERT_EQ(
+      run_formflight("render '" + (dir / "s.toml").string() + "' --out '" + video.string() + "'" + common).exit_code,
+      0);
   const std::string previous = read_text(video);
   ASSERT_GT(previous.size(), 1000u);
   // 60 frames do not fit in 2 KiB.
   const auto log = dir / "log";
-  const int rc = wait_for(spawn_formflight({"render", (dir / "s.toml").string(), "--out", video.string(), "--size", "320x240",
-                                            "--frames", "60", "--quiet", "--no-overlay", "--force"},
+  const int rc = wait_for(spawn_formflight({"render", (dir / "s.toml").string(), "--out", video.string(), "--size",
+                                            "320x240", "--frames", "60", "--quiet", "--no-overlay", "--force"},
                                            log, 2 * 1024));
   EXPECT_EQ(rc, 1) << read_text(log);
   EXPECT_EQ(lines(read_text(log)), 1) << read_text(log);
@@ -118,8 +129,8 @@ TEST(DiskFull, RenderFailsCleanlyAndLeavesNoPartialVideo) {
   // The same for a PNG sequence: the frames written so far may stay (each one complete, under its
   // final name only once written), but no temporary file does.
   const auto frames = dir / "frames";
-  const int rc_png = wait_for(spawn_formflight({"render", (dir / "s.toml").string(), "--out", frames.string(), "--size", "320x240",
-                                                "--frames", "60", "--quiet", "--no-overlay"},
+  const int rc_png = wait_for(spawn_formflight({"render", (dir / "s.toml").string(), "--out", frames.string(), "--size",
+                                                "320x240", "--frames", "60", "--quiet", "--no-overlay"},
                                                dir / "log_png", 40 * 1024));
   EXPECT_EQ(rc_png, 1) << read_text(dir / "log_png");
   for (const auto& name : file_names(frames)) EXPECT_EQ(name.find(".tmp"), std::string::npos) << name;

@@ -27,21 +27,24 @@ void killed_render_keeps_previous_video(int signal) {
   TempDir dir;
   write_text(dir / "s.toml", kScenario);
   const auto video = dir / "movie.mp4";
-  ASSERT_EQ(run_formflight("render " + quoted(dir / "s.toml") + " --out " + quoted(video) + " --size 160x90 --frames 4 --quiet")
+  ASSERT_EQ(run_formflight("render " + quoted(dir / "s.toml") + " --out " + quoted(video) +
+                           " --size 160x90 --frames 4 --quiet")
                 .exit_code,
             0);
   const std::string previous = read_text(video);
   ASSERT_GT(previous.size(), 500u);
-  const pid_t pid = spawn_formflight({"render", (dir / "s.toml").string(), "--out", video.string(), "--size", "320x240", "--frames",
-                                      "3000", "--quiet", "--force"},
+  const pid_t pid = spawn_formflight({"render", (dir / "s.toml").string(), "--out", video.string(), "--size", "320x240",
+                                      "--frames", "3000", "--quiet", "--force"},
                                      dir / "log");
   bool hit = false;
-  const int rc = signal_when(pid, [&] { return temporary_started(dir.path(), "movie.mp4.tmp-"); }, 50ms, signal, hit);
+  const int rc = signal_when(
+      pid, [&] { return temporary_started(dir.path(), "movie.mp4.tmp-"); }, 50ms, signal, hit);
   ASSERT_TRUE(hit) << "the render ended before the signal";
   EXPECT_NE(rc, 0);
   EXPECT_TRUE(read_text(video) == previous) << "the final name changed";
   for (const auto& name : file_names(dir.path()))
-    EXPECT_TRUE(name == "movie.mp4" || name == "s.toml" || name == "log" || name.rfind("movie.mp4.tmp-", 0) == 0) << name;
+    EXPECT_TRUE(name == "movie.mp4" || name == "s.toml" || name == "log" || name.rfind("movie.mp4.tmp-", 0) == 0)
+        << name;
 }
 
 TEST(RenderKill, SigkillLeavesThePreviousVideo) { killed_render_keeps_previous_video(SIGKILL); }

@@ -116,10 +116,11 @@ TEST(RenderBackends, WithoutEglAutomaticFallsBackToOsmesa) {
   // glvnd's libEGL finds its vendors (Mesa's libEGL_mesa) through this variable; pointing it at
   // no file leaves EGL without a platform.
   const auto out = std::filesystem::temp_directory_path() / ("formflight_render_child_" + std::to_string(::getpid()));
-  const std::string command = "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/vendor.json '" +
-                              std::filesystem::read_symlink("/proc/self/exe").string() +
-                              "' --gtest_also_run_disabled_tests --gtest_filter=RenderBackends.DISABLED_ChildWithoutEgl >'" +
-                              out.string() + "' 2>&1 </dev/null";
+  const std::string command =
+      "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/vendor.json '" +
+      std::filesystem::read_symlink("/proc/self/exe").string() +
+      "' --gtest_also_run_disabled_tests --gtest_filter=RenderBackends.DISABLED_ChildWithoutEgl >'" + out.string() +
+      "' 2>&1 </dev/null";
   const int status = std::system(command.c_str());
   std::ifstream in(out);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -39,7 +39,8 @@ TEST(RenderCommand, VideoDecodesAndTheTrajectoryIsThatOfRun) {
   EXPECT_EQ(video.height, 90);
   EXPECT_EQ(video.stream_duration * video.time_base.num * 24, 12 * video.time_base.den);  // 12 frames at 24 fps
 
-  const auto run = run_formflight("run '" + (dir / "s.toml").string() + "' --out '" + (dir / "run").string() + "' --quiet");
+  const auto run =
+      run_formflight("run '" + (dir / "s.toml").string() + "' --out '" + (dir / "run").string() + "' --quiet");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   // Bitwise: the same rows, character for character (shortest round-trip decimals).
   EXPECT_EQ(lines_of(read_text(dir / "render.csv")), lines_of(read_text(dir / "run" / "timeseries.csv")));
@@ -57,7 +58,9 @@ TEST(RenderCommand, DesignedToFailADifferentTrajectoryIsSeen) {
   std::string other = kScenario;
   other.replace(other.find("epsilon = 1e-6"), 14, "epsilon = 2e-6");
   write_text(dir / "other.toml", other);
-  ASSERT_EQ(run_formflight("run '" + (dir / "other.toml").string() + "' --out '" + (dir / "run").string() + "' --quiet").exit_code, 0);
+  ASSERT_EQ(run_formflight("run '" + (dir / "other.toml").string() + "' --out '" + (dir / "run").string() + "' --quiet")
+                .exit_code,
+            0);
   EXPECT_NE(lines_of(read_text(dir / "render.csv")), lines_of(read_text(dir / "run" / "timeseries.csv")));
 }
 
@@ -79,8 +82,8 @@ TEST(RenderCommand, BadInputExitsTwoAndWritesNothing) {
   TempDir dir;
   write_text(dir / "s.toml", kScenario);
   for (const char* args : {"--size 0x90", "--size 161x90", "--size big", "--fps 0", "--frames -3", "--gl vulkan"}) {
-    const auto r = run_formflight("render '" + (dir / "s.toml").string() + "' --out '" + (dir / "x.mp4").string() + "' " +
-                                  args + " --quiet");
+    const auto r = run_formflight("render '" + (dir / "s.toml").string() + "' --out '" + (dir / "x.mp4").string() +
+                                  "' " + args + " --quiet");
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "x.mp4")) << args;
   }

@@ -22,7 +22,8 @@ void expect_error(F&& f, std::initializer_list<std::string> parts) {
     ADD_FAILURE() << "no exception";
   } catch (const E& e) {
     const std::string message = e.what();
-    for (const auto& part : parts) EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' not in: " << message;
+    for (const auto& part : parts)
+      EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' not in: " << message;
   }
 }
 
@@ -41,7 +42,8 @@ class RenderErrors : public ::testing::Test {
   }
   // A copy of the shader folder in a fresh temporary directory.
   static std::filesystem::path copy_of_shaders(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() / ("formflight_render_" + name + "_" + std::to_string(::getpid()));
+    const auto dir =
+        std::filesystem::temp_directory_path() / ("formflight_render_" + name + "_" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::copy(default_render_assets().shader_dir, dir);
     return dir;
@@ -73,7 +75,8 @@ TEST_F(RenderErrors, BadRendererSettingsAreRejected) {
   expect_error<std::invalid_argument>(
       [&] { FrameRenderer(*context_, with([&](RenderSettings& s) { s.width_px = limit + 1; }), assets); }, {"exceeds"});
   expect_error<std::invalid_argument>(
-      [&] { FrameRenderer(*context_, with([](RenderSettings& s) { s.height_px = 0; }), assets); }, {"must be positive"});
+      [&] { FrameRenderer(*context_, with([](RenderSettings& s) { s.height_px = 0; }), assets); },
+      {"must be positive"});
   expect_error<std::invalid_argument>(
       [&] { FrameRenderer(*context_, with([](RenderSettings& s) { s.camera_zoom = 0.0; }), assets); }, {"zoom"});
   expect_error<std::invalid_argument>(
@@ -129,7 +132,8 @@ TEST_F(RenderErrors, MissingTextureFallsBackToTheProceduralGlobe) {
   const RgbaImage lit = render(renderer);
   const auto p = renderer.project(facing);
   ASSERT_TRUE(p.has_value());
-  const std::uint8_t* c = lit.rgba.data() + (static_cast<std::size_t>(p->y()) * width + static_cast<std::size_t>(p->x())) * 4;
+  const std::uint8_t* c =
+      lit.rgba.data() + (static_cast<std::size_t>(p->y()) * width + static_cast<std::size_t>(p->x())) * 4;
   EXPECT_GT(c[2], c[0] + 40);
   EXPECT_GT(c[2], c[1]);
   EXPECT_EQ(image.rgba.size(), lit.rgba.size());

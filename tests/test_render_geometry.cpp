@@ -8,8 +8,8 @@
 
 #include "render/earth_mesh.hpp"
 #include "render/earth_texture.hpp"
-#include "render/hill_panel.hpp"
 #include "render/gl_context.hpp"
+#include "render/hill_panel.hpp"
 #include "render/palette.hpp"
 #include "render/scale_bar.hpp"
 #include "render/text_renderer.hpp"
@@ -117,7 +117,8 @@ TEST_F(RenderGeometry, HillPositionsMatchTheSimulationsDiagnostics) {
   FormationState state{snapshot.t_tu, snapshot.r, snapshot.v};
   const auto about_barycentre = hill_positions_km(snapshot, HillCentre::barycentre);
   for (std::size_t k = 0; k < snapshot.r.size(); ++k)
-    EXPECT_LT((about_barycentre[k] - units::earth_radius_km * hill_position(state, 0, barycentre(state), k)).norm(), 1e-9);
+    EXPECT_LT((about_barycentre[k] - units::earth_radius_km * hill_position(state, 0, barycentre(state), k)).norm(),
+              1e-9);
   // The panel shows along-track to the right and radial up.
   RenderSettings s = split_settings();
   FrameRenderer renderer(*context_, s, default_render_assets());
@@ -153,7 +154,8 @@ TEST_F(RenderGeometry, EarthIsTurnedByTheEarthAngleAndLitFromTheSun) {
     const RgbaImage image = render(renderer);
     const auto luma = [&](const Vec3& p) {
       const auto px = renderer.project(p);
-      const std::uint8_t* c = image.rgba.data() + (static_cast<std::size_t>(px->y()) * image.width + static_cast<std::size_t>(px->x())) * 4;
+      const std::uint8_t* c =
+          image.rgba.data() + (static_cast<std::size_t>(px->y()) * image.width + static_cast<std::size_t>(px->x())) * 4;
       return 0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2];
     };
     const double az = 40.0 * units::deg, lat = 20.0 * units::deg;
@@ -228,7 +230,7 @@ TEST(RenderHelpers, SphereGridCoversTheSphereFacingOutwards) {
       return Eigen::Vector3d(v[0], v[1], v[2]);
     };
     const Eigen::Vector3d normal = (p(1) - p(0)).cross(p(2) - p(0));
-    if (normal.norm() < 1e-9) continue;  // degenerate triangles at the poles
+    if (normal.norm() < 1e-9) continue;              // degenerate triangles at the poles
     EXPECT_GT(normal.dot(p(0) + p(1) + p(2)), 0.0);  // counter-clockwise seen from outside
   }
 }
@@ -236,7 +238,8 @@ TEST(RenderHelpers, SphereGridCoversTheSphereFacingOutwards) {
 TEST(RenderHelpers, ProceduralGlobeHasItsGraticule) {
   const RgbaImage globe = procedural_earth_image(360, 180);
   const auto blue_at = [&](double lon, double lat) {
-    const int col = static_cast<int>((lon + 180.0) / 360.0 * 360.0), row = static_cast<int>((90.0 - lat) / 180.0 * 180.0);
+    const int col = static_cast<int>((lon + 180.0) / 360.0 * 360.0),
+              row = static_cast<int>((90.0 - lat) / 180.0 * 180.0);
     return globe.rgba[(static_cast<std::size_t>(row) * 360 + col) * 4 + 2];
   };
   EXPECT_GT(blue_at(0.0, 45.0), blue_at(15.0, 45.0) + 50);  // prime meridian
@@ -245,7 +248,9 @@ TEST(RenderHelpers, ProceduralGlobeHasItsGraticule) {
 
 TEST(RenderHelpers, Utf8DecodesSymbolsAndReplacesBadBytes) {
   EXPECT_EQ(decode_utf8("a\u2192\u00b0"), std::u32string(U"a\u2192\u00b0"));
-  EXPECT_EQ(decode_utf8("\xff" "b"), std::u32string(U"\uFFFDb"));
+  EXPECT_EQ(decode_utf8("\xff"
+                        "b"),
+            std::u32string(U"\uFFFDb"));
 }
 
 }  // namespace

@@ -106,8 +106,9 @@ TEST_F(RenderGolden, MetricRejectsAMovedSatelliteAndAShiftedColour) {
 
   // The stored baseline rejects the perturbed frame too, and the candidate is written for review.
   if (golden_update_requested()) return;  // never store a perturbed frame as the baseline
-  EXPECT_NONFATAL_FAILURE(expect_matches_golden("render_formation_inset", perturbed, "render_formation_inset_perturbed"),
-                          "candidate written to");
+  EXPECT_NONFATAL_FAILURE(
+      expect_matches_golden("render_formation_inset", perturbed, "render_formation_inset_perturbed"),
+      "candidate written to");
   EXPECT_TRUE(std::filesystem::exists(candidate_dir() / "render_formation_inset_perturbed.png"));
 }
 

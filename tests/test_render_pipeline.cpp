@@ -155,7 +155,8 @@ class RecordingSink final : public FrameSink {
   bool finished = false;
 
   void write(const std::uint8_t* rgba) override {
-    if (static_cast<long long>(frames.size()) == fail_at) throw IoError("test sink: cannot write frame " + std::to_string(fail_at));
+    if (static_cast<long long>(frames.size()) == fail_at)
+      throw IoError("test sink: cannot write frame " + std::to_string(fail_at));
     std::this_thread::sleep_for(delay);
     frames.emplace_back(rgba, rgba + static_cast<std::size_t>(kWidth) * kHeight * 4);
     ++written_;
@@ -208,7 +209,8 @@ PipelineRun render_with(render::GlContext& context, const RunSettings& r) {
   PipelineRun out;
   const render::GlApi& gl = context.gl();
   pipeline.set_overlay([&](const Snapshot& s) {
-    if (static_cast<long long>(out.overlay_times_tu.size()) == r.overlay_fails_at) throw std::runtime_error("test overlay fails");
+    if (static_cast<long long>(out.overlay_times_tu.size()) == r.overlay_fails_at)
+      throw std::runtime_error("test overlay fails");
     out.overlay_times_tu.push_back(s.t_tu);
     gl.Enable(GL_SCISSOR_TEST);
     gl.Scissor(0, kHeight - 4, 4, 4);
@@ -233,7 +235,9 @@ bool same_frames(const std::vector<std::vector<std::uint8_t>>& a, const std::vec
 
 class RenderPipelineTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { context_ = render::make_gl_context(render::GlBackend::osmesa, kWidth, kHeight).release(); }
+  static void SetUpTestSuite() {
+    context_ = render::make_gl_context(render::GlBackend::osmesa, kWidth, kHeight).release();
+  }
   static void TearDownTestSuite() {
     delete context_;
     context_ = nullptr;
@@ -330,7 +334,9 @@ ProcessResult run_with_deadline(const std::string& args) {
   return r;
 }
 
-bool same_file_bytes(const std::filesystem::path& a, const std::filesystem::path& b) { return read_text(a) == read_text(b); }
+bool same_file_bytes(const std::filesystem::path& a, const std::filesystem::path& b) {
+  return read_text(a) == read_text(b);
+}
 
 std::string render_args(const TempDir& dir, const std::string& out, const std::string& extra) {
   return "render '" + (dir / "s.toml").string() + "' --out '" + (dir / out).string() +
@@ -395,8 +401,8 @@ TEST(RenderPipelineCommand, AVideoFolderRemovedMidRunEndsWithExitOneAndNoVideo) 
   TempDir dir;
   write_text(dir / "s.toml", kScenario);
   const auto out = dir / "videos";
-  const auto r = run_and_remove_when_seen(render_args(dir, "videos/v.mp4", "--frames 600"),
-                                          [&] { return !nothing_named_like(out, "v.mp4.tmp-"); }, out);
+  const auto r = run_and_remove_when_seen(
+      render_args(dir, "videos/v.mp4", "--frames 600"), [&] { return !nothing_named_like(out, "v.mp4.tmp-"); }, out);
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out / "v.mp4"));
   std::printf("%s", r.err.c_str());

@@ -32,8 +32,19 @@ constexpr const char* kScenario =
     "[formation]\nsatellites = 2\na_km = 7000.0\ne = 0.01\ni_deg = 30.0\n[run]\nduration_tu = 300.0\nsample_tu = 0.5\n";
 
 std::vector<std::string> render_args(const fs::path& scenario, const fs::path& out) {
-  return {"render", scenario.string(), "--out", out.string(), "--size", "320x180", "--frames", "160",
-          "--timeseries", (out / "timeseries.csv").string(), "--checkpoint-every", "0", "--quiet"};
+  return {"render",
+          scenario.string(),
+          "--out",
+          out.string(),
+          "--size",
+          "320x180",
+          "--frames",
+          "160",
+          "--timeseries",
+          (out / "timeseries.csv").string(),
+          "--checkpoint-every",
+          "0",
+          "--quiet"};
 }
 
 std::vector<std::string> resume_args(const fs::path& out) {
@@ -47,8 +58,8 @@ class RenderResume : public test::ResumeSuite {
     test::write_text(path("s.toml"), kScenario);
     const fs::path ref = path("ref");
     reference_ = new test::ProcessResult(test::run_formflight(
-        "render " + test::quoted(path("s.toml")) + " --out " + test::quoted(ref) + " --size 320x180 --frames 160 --timeseries " +
-        test::quoted(ref / "timeseries.csv") + " --quiet"));
+        "render " + test::quoted(path("s.toml")) + " --out " + test::quoted(ref) +
+        " --size 320x180 --frames 160 --timeseries " + test::quoted(ref / "timeseries.csv") + " --quiet"));
   }
 };
 
@@ -61,7 +72,8 @@ TEST_F(RenderResume, KilledAndResumedRenderWritesTheSameFrames) {
 
   // Session 1: SIGKILL 3 ms after frame 30 is on disk.
   pid_t pid = test::spawn_formflight(render_args(path("s.toml"), out), path("log1"));
-  int code = test::signal_when(pid, [&] { return fs::exists(frame_file(out, 30)); }, 3ms, SIGKILL, hit);
+  int code = test::signal_when(
+      pid, [&] { return fs::exists(frame_file(out, 30)); }, 3ms, SIGKILL, hit);
   ASSERT_TRUE(hit) << "the render ended before the first kill (exit " << code << ")";
   ASSERT_TRUE(fs::exists(out / "checkpoint.ffck"));
   // Frames before a checkpoint are checked, never written again: frame 0 keeps its file.
@@ -72,23 +84,26 @@ TEST_F(RenderResume, KilledAndResumedRenderWritesTheSameFrames) {
 
   // A fresh render into the folder is refused and points at --resume.
   {
-    const test::ProcessResult r = test::run_formflight("render " + test::quoted(path("s.toml")) + " --quiet --frames 160 --out " +
-                                                       test::quoted(out));
+    const test::ProcessResult r = test::run_formflight("render " + test::quoted(path("s.toml")) +
+                                                       " --quiet --frames 160 --out " + test::quoted(out));
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_NE(r.err.find("formflight render --resume"), std::string::npos) << r.err;
   }
 
   // Session 2: resumed, SIGKILL once frame 75 is on disk (no delay: the kill may land inside a write).
   pid = test::spawn_formflight(resume_args(out), path("log2"));
-  code = test::signal_when(pid, [&] { return fs::exists(frame_file(out, 75)); }, 0ms, SIGKILL, hit);
+  code = test::signal_when(
+      pid, [&] { return fs::exists(frame_file(out, 75)); }, 0ms, SIGKILL, hit);
   ASSERT_TRUE(hit) << "the resumed render ended before the second kill (exit " << code << ")";
 
   // Session 3: resumed, SIGTERM once frame 120 is on disk: a checkpoint, exit 143, the hint.
   pid = test::spawn_formflight(resume_args(out), path("log3"));
-  code = test::signal_when(pid, [&] { return fs::exists(frame_file(out, 120)); }, 3ms, SIGTERM, hit);
+  code = test::signal_when(
+      pid, [&] { return fs::exists(frame_file(out, 120)); }, 3ms, SIGTERM, hit);
   ASSERT_TRUE(hit) << "the resumed render ended before the SIGTERM (exit " << code << ")";
   EXPECT_EQ(code, 128 + SIGTERM) << test::read_text(path("log3"));
-  EXPECT_NE(test::read_text(path("log3")).find("checkpoint written; continue with: formflight render --resume " + out.string()),
+  EXPECT_NE(test::read_text(path("log3"))
+                .find("checkpoint written; continue with: formflight render --resume " + out.string()),
             std::string::npos)
       << test::read_text(path("log3"));
   EXPECT_FALSE(fs::exists(frame_file(out, 159))) << "the SIGTERM came too late to test anything";
@@ -110,7 +125,8 @@ TEST_F(RenderResume, ChangedScenarioIsRefused) {
   test::write_text(scenario, kScenario);
   bool hit = false;
   const pid_t pid = test::spawn_formflight(render_args(scenario, out), path("log_changed"));
-  test::signal_when(pid, [&] { return fs::exists(frame_file(out, 5)); }, 0ms, SIGKILL, hit);
+  test::signal_when(
+      pid, [&] { return fs::exists(frame_file(out, 5)); }, 0ms, SIGKILL, hit);
   ASSERT_TRUE(hit);
   test::write_text(scenario, std::string(kScenario) + "# changed\n");
   const test::ProcessResult r = test::run_formflight("render --quiet --resume " + test::quoted(out));
@@ -125,8 +141,8 @@ TEST_F(RenderResume, Mp4OutputIsNotResumable) {
   const test::ProcessResult r = test::run_formflight("render --quiet --resume " + test::quoted(folder / "v.mp4"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("MP4 output is not resumable"), std::string::npos) << r.err;
-  const test::ProcessResult with_out = test::run_formflight("render --quiet --resume " + test::quoted(folder) + " --out " +
-                                                            test::quoted(folder / "v.mp4"));
+  const test::ProcessResult with_out = test::run_formflight("render --quiet --resume " + test::quoted(folder) +
+                                                            " --out " + test::quoted(folder / "v.mp4"));
   EXPECT_EQ(with_out.exit_code, 2) << with_out.err;
   EXPECT_NE(with_out.err.find("MP4 output is not resumable"), std::string::npos) << with_out.err;
   // A folder without a checkpoint (an MP4 render writes none) is refused too.

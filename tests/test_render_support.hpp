@@ -46,10 +46,12 @@ inline Snapshot formation_snapshot(double t_tu, double satellite2_along_offset_r
     s.pairs.push_back(pair_diagnostics(s.r[0], s.v[0], d1, s.r[k], satellite_diagnostics(s.r[k], s.v[k])));
   // The Earth turns so that satellite 1 is over longitude 15 deg E (Africa) at t = 20 tu.
   const Vec3 r1_end = elements_to_state({a, 0.0, 50.0 * units::deg, 30.0 * units::deg, 0.0, 0.9 + n * 20.0}).r;
-  s.earth_angle_rad = std::atan2(r1_end.y(), r1_end.x()) - 15.0 * units::deg + units::earth_rotation_rad_tu * (t_tu - 20.0);
+  s.earth_angle_rad =
+      std::atan2(r1_end.y(), r1_end.x()) - 15.0 * units::deg + units::earth_rotation_rad_tu * (t_tu - 20.0);
   // The Sun 50 deg from the zenith of satellite 1 at t = 20 tu, towards its orbit normal.
   const Vec3 up = r1_end.normalized();
-  const Vec3 side = up.cross(elements_to_state({a, 0.0, 50.0 * units::deg, 30.0 * units::deg, 0.0, 0.9 + n * 20.0}).v).normalized();
+  const Vec3 side =
+      up.cross(elements_to_state({a, 0.0, 50.0 * units::deg, 30.0 * units::deg, 0.0, 0.9 + n * 20.0}).v).normalized();
   s.sun_direction = (std::cos(50.0 * units::deg) * up + std::sin(50.0 * units::deg) * side).normalized();
   return s;
 }
@@ -116,7 +118,9 @@ inline bool matches_golden(const RgbaImage& candidate, const RgbaImage& golden) 
   return worst_tile_rms(candidate, golden) <= golden_threshold_levels;
 }
 
-inline std::filesystem::path golden_dir() { return (std::filesystem::path(FORMFLIGHT_ASSET_DIR) / ".." / "tests" / "golden").lexically_normal(); }
+inline std::filesystem::path golden_dir() {
+  return (std::filesystem::path(FORMFLIGHT_ASSET_DIR) / ".." / "tests" / "golden").lexically_normal();
+}
 
 // Where candidates for review go: golden_candidates/ beside the test executable.
 inline std::filesystem::path candidate_dir() {

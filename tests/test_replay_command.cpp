@@ -28,7 +28,8 @@ TEST_F(ReplayCommand, BadLinesAreErrorsBeforeAnythingRuns) {
       {"@frame 2\nset thrust.epsilom 1e-6\n", ":8:5: ", "valid names: thrust.epsilon, thrust.power, thruster.K"},
       {"@frame 2\nset thruster.3 off\n", ":8:1: ", "the formation has 2 satellites"},
       {"@frame 20\npause\n", ":7:1: ", "frame 20 is past the end"},
-      {"@frame 2\nclick \"Thrusters/Satellite 9\"\n", ":8:1: ", "unknown widget \"Thrusters/Satellite 9\"; the overlay's widgets:"},
+      {"@frame 2\nclick \"Thrusters/Satellite 9\"\n",
+       ":8:1: ", "unknown widget \"Thrusters/Satellite 9\"; the overlay's widgets:"},
       {"@frame 2\nsnapshot \"../x\"\n", ":8:10: ", "plain file name"},
   };
   for (const auto& c : cases) {
@@ -72,18 +73,21 @@ TEST_F(ReplayCommand, HashLinesAndNoOverwriteWithoutForce) {
 
 TEST_F(ReplayCommand, VideoWithSnapshotsBesideItAndARecording) {
   const std::string text = tandem_header(6) + "@frame 2\nsnapshot \"two\"\nset thruster.2 off\n";
-  const ProcessResult r = replay(text, "--out '" + (dir_ / "video" / "run.mp4").string() + "' --record '" +
-                                           (dir_ / "run.replay").string() + "' --frames-dir '" + (dir_ / "frames").string() + "'");
+  const ProcessResult r =
+      replay(text, "--out '" + (dir_ / "video" / "run.mp4").string() + "' --record '" + (dir_ / "run.replay").string() +
+                       "' --frames-dir '" + (dir_ / "frames").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_GT(std::filesystem::file_size(dir_ / "video" / "run.mp4"), 0u);
   EXPECT_TRUE(std::filesystem::exists(dir_ / "frames" / "frame_000005.png"));
   EXPECT_FALSE(std::filesystem::exists(dir_ / "frames" / "frame_000006.png"));
   EXPECT_TRUE(std::filesystem::exists(dir_ / "video" / "two.png"));
   const std::string recording = read_text(dir_ / "run.replay");
-  EXPECT_NE(recording.find("@frame 2\nsnapshot \"two\"\nset thruster.2 off\napplied thruster.2 off\n"), std::string::npos) << recording;
+  EXPECT_NE(recording.find("@frame 2\nsnapshot \"two\"\nset thruster.2 off\napplied thruster.2 off\n"),
+            std::string::npos)
+      << recording;
   // The recording names the scenario relative to itself, so it plays from where it is.
-  const ProcessResult replayed = run_formflight("replay '" + (dir_ / "run.replay").string() + "' --quiet --gl osmesa --out '" +
-                                                (dir_ / "again").string() + "'");
+  const ProcessResult replayed = run_formflight("replay '" + (dir_ / "run.replay").string() +
+                                                "' --quiet --gl osmesa --out '" + (dir_ / "again").string() + "'");
   EXPECT_EQ(replayed.exit_code, 0) << replayed.err;
 }
 

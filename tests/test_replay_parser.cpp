@@ -128,7 +128,8 @@ TEST(ReplayParser, EveryErrorAtItsPosition) {
       {"size 640x360\n", "bad.replay", "names no scenario"},
       {kHead + "sise 640x360\n", "bad.replay:2:1", "unknown statement 'sise'; valid statements: scenario, size"},
       {kHead + "set thrust.epsilom 1e-6\n", "bad.replay:2:5",
-       "unknown parameter 'thrust.epsilom'; valid names: thrust.epsilon, thrust.power, thruster.K, gravity, time-scale, "
+       "unknown parameter 'thrust.epsilom'; valid names: thrust.epsilon, thrust.power, thruster.K, gravity, "
+       "time-scale, "
        "camera.target, camera.azimuth, camera.elevation, camera.zoom, layout, hill.centre"},
       {kHead + "set thruster.0 off\n", "bad.replay:2:5", "unknown parameter 'thruster.0'"},
       {kHead + "set thruster.1 of\n", "bad.replay:2:16", "expected one of on, off, got 'of'"},
@@ -182,8 +183,9 @@ TEST(ReplayParser, EveryErrorAtItsPosition) {
       {kHead + "include \"missing.replay\"\n", "bad.replay:2:9", "cannot read the included file"},
   };
   for (const BadLine& c : cases) {
-    EXPECT_TRUE(fails_at(c.text, c.position, c.part)) << "text:\n" << c.text << "gave: " << error_of(c.text)
-                                                      << "\nexpected at " << c.position << ": ..." << c.part;
+    EXPECT_TRUE(fails_at(c.text, c.position, c.part))
+        << "text:\n"
+        << c.text << "gave: " << error_of(c.text) << "\nexpected at " << c.position << ": ..." << c.part;
   }
 }
 
@@ -218,7 +220,8 @@ TEST(ReplayParser, IncludesAreTextualAndRelativeToTheIncludingFile) {
     parse_replay_file(dir / "main.replay");
     ADD_FAILURE() << "no error";
   } catch (const ReplayError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind((dir / "sub" / "b.replay").string() + ":2:19: camera.zoom", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind((dir / "sub" / "b.replay").string() + ":2:19: camera.zoom", 0), 0u)
+        << e.what();
   }
 }
 
@@ -230,8 +233,8 @@ TEST(ReplayParser, IncludeCyclesAreErrors) {
     parse_replay_file(dir / "a.replay");
     ADD_FAILURE() << "no error";
   } catch (const ReplayError& e) {
-    EXPECT_EQ(std::string(e.what()), (dir / "b.replay").string() + ":2:9: include cycle: " + (dir / "a.replay").string() +
-                                         " is already being read");
+    EXPECT_EQ(std::string(e.what()), (dir / "b.replay").string() + ":2:9: include cycle: " +
+                                         (dir / "a.replay").string() + " is already being read");
   }
   write_text(dir / "self.replay", kHead + "include \"self.replay\"\n");
   EXPECT_THROW(parse_replay_file(dir / "self.replay"), ReplayError);
@@ -253,8 +256,10 @@ TEST(ReplayParser, RecorderTextReadsBackTheSame) {
   const std::string text = recorder.text(dir / "out");
   EXPECT_NE(text.find("scenario \"../scenarios/s.toml\"\n"), std::string::npos) << text;
   EXPECT_NE(text.find("time-per-frame 0.125tu\n"), std::string::npos);
-  EXPECT_NE(text.find("@frame 3\nset thrust.epsilon 2e-06\napplied thrust.epsilon 2e-06\nmouse move 12.5 40\nmouse press left\n"),
-            std::string::npos)
+  EXPECT_NE(
+      text.find(
+          "@frame 3\nset thrust.epsilon 2e-06\napplied thrust.epsilon 2e-06\nmouse move 12.5 40\nmouse press left\n"),
+      std::string::npos)
       << text;
   const ReplayScript s = parse_replay_text(text, "rec.replay", dir / "out");
   ASSERT_EQ(s.statements.size(), 9u);

@@ -44,8 +44,9 @@ class ReplayResume : public test::ResumeSuite {
   static void SetUpTestSuite() {
     dir_ = new test::TempDir;
     test::write_text(dir_->path() / "t.replay", replay_text());
-    reference_ = new test::ProcessResult(test::run_formflight(
-        "replay " + test::quoted(dir_->path() / "t.replay") + " --quiet --hash --out " + test::quoted(dir_->path() / "ref")));
+    reference_ =
+        new test::ProcessResult(test::run_formflight("replay " + test::quoted(dir_->path() / "t.replay") +
+                                                     " --quiet --hash --out " + test::quoted(dir_->path() / "ref")));
   }
 };
 
@@ -56,8 +57,10 @@ TEST_F(ReplayResume, KilledAndResumedReplayWritesTheSameFramesAndHashes) {
   bool hit = false;
 
   // Session 1: SIGKILL a few milliseconds after frame 40 is on disk.
-  pid_t pid = test::spawn_formflight({"replay", replay, "--out", out_arg, "--checkpoint-every", "0", "--quiet"}, path("log1"));
-  int code = test::signal_when(pid, [&] { return fs::exists(frame_file(out, 40)); }, 3ms, SIGKILL, hit);
+  pid_t pid =
+      test::spawn_formflight({"replay", replay, "--out", out_arg, "--checkpoint-every", "0", "--quiet"}, path("log1"));
+  int code = test::signal_when(
+      pid, [&] { return fs::exists(frame_file(out, 40)); }, 3ms, SIGKILL, hit);
   ASSERT_TRUE(hit) << "the replay ended before the first kill (exit " << code << ")";
   ASSERT_TRUE(fs::exists(out / "checkpoint.ffck"));
 
@@ -66,23 +69,27 @@ TEST_F(ReplayResume, KilledAndResumedReplayWritesTheSameFramesAndHashes) {
 
   // A fresh start into the folder is refused and points at --resume.
   {
-    const test::ProcessResult r = test::run_formflight("replay " + test::quoted(path("t.replay")) + " --quiet --out " + test::quoted(out));
+    const test::ProcessResult r =
+        test::run_formflight("replay " + test::quoted(path("t.replay")) + " --quiet --out " + test::quoted(out));
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_NE(r.err.find("formflight replay --resume"), std::string::npos) << r.err;
   }
 
   // Session 2: resumed, SIGKILL once frame 110 is on disk.
   pid = test::spawn_formflight({"replay", "--resume", out_arg, "--checkpoint-every", "0", "--quiet"}, path("log2"));
-  code = test::signal_when(pid, [&] { return fs::exists(frame_file(out, 110)); }, 3ms, SIGKILL, hit);
+  code = test::signal_when(
+      pid, [&] { return fs::exists(frame_file(out, 110)); }, 3ms, SIGKILL, hit);
   ASSERT_TRUE(hit) << "the resumed replay ended before the second kill (exit " << code << ")";
 
   // Session 3: resumed, SIGTERM once frame 170 is on disk: a checkpoint, exit 143, the hint.
   pid = test::spawn_formflight({"replay", "--resume", out_arg, "--checkpoint-every", "0", "--quiet"}, path("log3"));
-  code = test::signal_when(pid, [&] { return fs::exists(frame_file(out, 170)); }, 3ms, SIGTERM, hit);
+  code = test::signal_when(
+      pid, [&] { return fs::exists(frame_file(out, 170)); }, 3ms, SIGTERM, hit);
   ASSERT_TRUE(hit) << "the resumed replay ended before the SIGTERM (exit " << code << ")";
   EXPECT_EQ(code, 128 + SIGTERM) << test::read_text(path("log3"));
-  EXPECT_NE(test::read_text(path("log3")).find("checkpoint written; continue with: formflight replay --resume " + out_arg),
-            std::string::npos)
+  EXPECT_NE(
+      test::read_text(path("log3")).find("checkpoint written; continue with: formflight replay --resume " + out_arg),
+      std::string::npos)
       << test::read_text(path("log3"));
   EXPECT_FALSE(fs::exists(frame_file(out, 239))) << "the SIGTERM came too late to test anything";
 
@@ -98,9 +105,10 @@ TEST_F(ReplayResume, ChangedReplayFileIsRefused) {
   const fs::path replay = path("changed.replay"), out = path("changed");
   test::write_text(replay, replay_text());
   bool hit = false;
-  const pid_t pid = test::spawn_formflight({"replay", replay.string(), "--out", out.string(), "--checkpoint-every", "0", "--quiet"},
-                                           path("log_changed"));
-  test::signal_when(pid, [&] { return fs::exists(frame_file(out, 5)); }, 0ms, SIGKILL, hit);
+  const pid_t pid = test::spawn_formflight(
+      {"replay", replay.string(), "--out", out.string(), "--checkpoint-every", "0", "--quiet"}, path("log_changed"));
+  test::signal_when(
+      pid, [&] { return fs::exists(frame_file(out, 5)); }, 0ms, SIGKILL, hit);
   ASSERT_TRUE(hit);
   test::write_text(replay, replay_text() + "# changed\n");
   const test::ProcessResult r = test::run_formflight("replay --quiet --resume " + test::quoted(out));

@@ -64,7 +64,8 @@ TEST_F(ReplayRun, DragOnEpsilonChangesEpsilonByThePredictedAmount) {
   // Events fed at frame 2 (move, press), moves at 3..8, the release at 8: InputQueue separates a
   // move and a button change into frames, so the release reaches ImGui at frame 9.
   EXPECT_EQ(q, 9);
-  const ReplayResult same = run(tandem_header(16) + "@frame " + std::to_string(q + 1) + "\nset thrust.epsilon " + value + "\n", "set");
+  const ReplayResult same =
+      run(tandem_header(16) + "@frame " + std::to_string(q + 1) + "\nset thrust.epsilon " + value + "\n", "set");
   EXPECT_EQ(sim_hashes(r), sim_hashes(same));
   const ReplayResult none = run(tandem_header(16), "none");
   // The change is applied at frame q + 1's lattice index, after its state: the states part after it.
@@ -93,12 +94,14 @@ TEST_F(ReplayRun, DragOnTimeScaleActsAsASetAtTheNextFrame) {
 }
 
 TEST_F(ReplayRun, ClickTogglesAThruster) {
-  const ReplayResult r = run(tandem_header(10) + "@frame 1\nclick \"Thrusters/Satellite 1\"\n@frame 5\nclick \"Thrusters/Satellite 1\"\n");
+  const ReplayResult r =
+      run(tandem_header(10) + "@frame 1\nclick \"Thrusters/Satellite 1\"\n@frame 5\nclick \"Thrusters/Satellite 1\"\n");
   ASSERT_EQ(r.overlay_applied.size(), 2u);
   // move at 1, press at 2, release at 3: the checkbox toggles on the release.
   EXPECT_EQ(r.overlay_applied[0], "frame 3: applied thruster.1 off");
   EXPECT_EQ(r.overlay_applied[1], "frame 7: applied thruster.1 on");
-  const ReplayResult same = run(tandem_header(10) + "@frame 4\nset thruster.1 off\n@frame 8\nset thruster.1 on\n", "set");
+  const ReplayResult same =
+      run(tandem_header(10) + "@frame 4\nset thruster.1 off\n@frame 8\nset thruster.1 on\n", "set");
   EXPECT_EQ(sim_hashes(r), sim_hashes(same));
 }
 
@@ -106,14 +109,16 @@ TEST_F(ReplayRun, ClickTogglesAThruster) {
 // finds its checkbox wherever the layout puts it. (A drag's value is quantized to the track's
 // whole pixels, so it depends on the size: docs/REPLAY.md.)
 TEST_F(ReplayRun, SameReplayTwiceAndAtTwoSizesGivesTheSameSimulation) {
-  const std::string body = "@frame 1\nclick \"Thrusters/Satellite 2\"\n@frame 3\ndrag \"Epsilon\" 0.5 0.4 over 3 frames\n"
-                           "@frame 5\nset camera.zoom 2\nset layout split\n@frame 6\nset thrust.epsilon 3e-6\n";
+  const std::string body =
+      "@frame 1\nclick \"Thrusters/Satellite 2\"\n@frame 3\ndrag \"Epsilon\" 0.5 0.4 over 3 frames\n"
+      "@frame 5\nset camera.zoom 2\nset layout split\n@frame 6\nset thrust.epsilon 3e-6\n";
   const ReplayResult a = run(tandem_header(12) + body, "a");
   const ReplayResult b = run(tandem_header(12) + body, "b");
   EXPECT_EQ(hash_lines(a), hash_lines(b));  // sim and image hashes
   EXPECT_EQ(a.overlay_applied.size(), 2u);
-  const std::string no_drag = "@frame 1\nclick \"Thrusters/Satellite 2\"\n@frame 5\nset camera.zoom 2\nset layout split\n"
-                              "@frame 6\nset thrust.epsilon 3e-6\n";
+  const std::string no_drag =
+      "@frame 1\nclick \"Thrusters/Satellite 2\"\n@frame 5\nset camera.zoom 2\nset layout split\n"
+      "@frame 6\nset thrust.epsilon 3e-6\n";
   const ReplayResult small = run(tandem_header(12) + no_drag, "small");
   const ReplayResult big = run(tandem_header(12, "480x270") + no_drag, "big");
   EXPECT_EQ(sim_hashes(small), sim_hashes(big));
@@ -148,8 +153,9 @@ TEST_F(ReplayRun, OverlayOffAndOnGiveTheSameSimulation) {
 }
 
 TEST_F(ReplayRun, RecordingReplaysToTheSameHashesAndTheSameFile) {
-  const std::string text = tandem_header(12) + "chapter \"start\"\n@frame 1\nclick \"Thrusters/Satellite 1\"\n"
-                                               "@frame 4\nramp camera.azimuth 10deg 40deg over 3 frames\n@t 150tu\nsnapshot \"s\"\n";
+  const std::string text = tandem_header(12) +
+                           "chapter \"start\"\n@frame 1\nclick \"Thrusters/Satellite 1\"\n"
+                           "@frame 4\nramp camera.azimuth 10deg 40deg over 3 frames\n@t 150tu\nsnapshot \"s\"\n";
   write_text(dir_ / "a.replay", text);
   ReplayRunOptions o;
   o.out = dir_ / "out_a";
@@ -161,15 +167,18 @@ TEST_F(ReplayRun, RecordingReplaysToTheSameHashesAndTheSameFile) {
   const std::string recording = read_text(o.record);
   // Input events are recorded in the frame they were fed in; the overlay's change in the frame
   // ImGui saw the release (InputQueue: move at 1, press at 2, release at 3).
-  EXPECT_NE(recording.find("@frame 1\nmouse move 42 127\nmouse press left\nmouse release left\n@frame 3\napplied thruster.1 off\n"),
-            std::string::npos)
+  EXPECT_NE(
+      recording.find(
+          "@frame 1\nmouse move 42 127\nmouse press left\nmouse release left\n@frame 3\napplied thruster.1 off\n"),
+      std::string::npos)
       << recording;
   EXPECT_NE(recording.find("@frame 8\nsnapshot \"s\"\n"), std::string::npos) << recording;
   EXPECT_TRUE(std::filesystem::exists(dir_ / "out_a" / "s.png"));
 
   o.out = dir_ / "out_b";
   o.record = dir_ / "rec" / "b_recorded.replay";
-  const ReplayResult second = run_replay(resolve_replay(parse_replay_file(dir_ / "rec" / "a_recorded.replay"), asset_directory()), o);
+  const ReplayResult second =
+      run_replay(resolve_replay(parse_replay_file(dir_ / "rec" / "a_recorded.replay"), asset_directory()), o);
   EXPECT_EQ(hash_lines(first), hash_lines(second));
   EXPECT_EQ(read_text(o.record), recording);  // the round trip gives the same file back
 
@@ -183,7 +192,8 @@ TEST_F(ReplayRun, RecordingReplaysToTheSameHashesAndTheSameFile) {
     run_replay(resolve_replay(parse_replay_file(dir_ / "rec" / "diverged.replay"), asset_directory()), o);
     ADD_FAILURE() << "no divergence found";
   } catch (const ReplayDiverged& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("replay diverged at frame 3: the overlay applied thruster.1 off", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("replay diverged at frame 3: the overlay applied thruster.1 off", 0), 0u)
+        << e.what();
   }
   // And one whose overlay change was recorded but never made (its input removed).
   std::string missing = recording;
@@ -194,7 +204,8 @@ TEST_F(ReplayRun, RecordingReplaysToTheSameHashesAndTheSameFile) {
     run_replay(resolve_replay(parse_replay_file(dir_ / "rec" / "missing.replay"), asset_directory()), o);
     ADD_FAILURE() << "no divergence found";
   } catch (const ReplayDiverged& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("replay diverged at frame 3: the recording applies thruster.1 off", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("replay diverged at frame 3: the recording applies thruster.1 off", 0), 0u)
+        << e.what();
   }
 }
 

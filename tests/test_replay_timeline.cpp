@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "app/snapshot_producer.hpp"
 #include "app/replay_parameters.hpp"
+#include "app/snapshot_producer.hpp"
 #include "app/state_hash.hpp"
 #include "sim/units.hpp"
 #include "test_replay_support.hpp"
@@ -39,21 +39,27 @@ TEST(ReplayTimeline, FrameTimesFollowTimeScaleAndPause) {
 }
 
 TEST(ReplayTimeline, TimeStampsRoundUpToTheFirstFrameAtOrAfter) {
-  const ReplayTimeline tl = timeline_of(tandem_header(10) + "@t 40tu\nchapter \"a\"\n@t 41tu\nchapter \"b\"\n@t 0.5d\nchapter \"c\"\n");
+  const ReplayTimeline tl =
+      timeline_of(tandem_header(10) + "@t 40tu\nchapter \"a\"\n@t 41tu\nchapter \"b\"\n@t 0.5d\nchapter \"c\"\n");
   // 40 tu is frame 2 exactly; 41 tu rounds up to frame 3 (60 tu); 0.5 d = 53.55 tu -> frame 3 too.
   ASSERT_EQ(tl.at.size(), 2u);
   EXPECT_EQ(tl.at.at(2).statements[0].text, "a");
   EXPECT_EQ(tl.at.at(3).statements.size(), 2u);
-  EXPECT_NE(error_of(tandem_header(10) + "@t 181tu\npause\n").find("t.replay:7:1: @t 181 tu is never reached: the last frame is at 180 tu"),
+  EXPECT_NE(error_of(tandem_header(10) + "@t 181tu\npause\n")
+                .find("t.replay:7:1: @t 181 tu is never reached: the last frame is at 180 tu"),
             std::string::npos);
   // 10 tu is frame 1, before the earlier stamp's frame 3.
-  EXPECT_NE(error_of(tandem_header(10) + "@frame 3\npause\n@t 10tu\nresume\n").find("t.replay:9:1: this time stamp is frame 1, before frame 3"),
+  EXPECT_NE(error_of(tandem_header(10) + "@frame 3\npause\n@t 10tu\nresume\n")
+                .find("t.replay:9:1: this time stamp is frame 1, before frame 3"),
             std::string::npos);
   // Paused from frame 3 (at 60 tu) to the end: 100 tu is never reached.
-  EXPECT_NE(error_of(tandem_header(10) + "@frame 3\npause\n@t 100tu\nresume\n").find("t.replay:9:1: @t 100 tu is never reached: the last frame is at 60 tu"),
+  EXPECT_NE(error_of(tandem_header(10) + "@frame 3\npause\n@t 100tu\nresume\n")
+                .find("t.replay:9:1: @t 100 tu is never reached: the last frame is at 60 tu"),
             std::string::npos);
-  EXPECT_NE(error_of(tandem_header(10) + "@frame 5\nresume\n@t 1tu\nset camera.zoom 2\n").find("before frame 5"), std::string::npos);
-  EXPECT_NE(error_of(tandem_header(10) + "@frame 10\npause\n").find("t.replay:7:1: frame 10 is past the end"), std::string::npos);
+  EXPECT_NE(error_of(tandem_header(10) + "@frame 5\nresume\n@t 1tu\nset camera.zoom 2\n").find("before frame 5"),
+            std::string::npos);
+  EXPECT_NE(error_of(tandem_header(10) + "@frame 10\npause\n").find("t.replay:7:1: frame 10 is past the end"),
+            std::string::npos);
 }
 
 TEST(ReplayTimeline, RampsAreOneSetPerFrame) {
@@ -65,15 +71,19 @@ TEST(ReplayTimeline, RampsAreOneSetPerFrame) {
     EXPECT_EQ(s.at.line, 8);  // each step points at the ramp
   }
   EXPECT_FALSE(tl.at.count(7));
-  EXPECT_NE(error_of(tandem_header(10) + "@frame 8\nramp camera.zoom 1 2 over 2 frames\n").find("past the last frame 9"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(tandem_header(10) + "@frame 8\nramp camera.zoom 1 2 over 2 frames\n").find("past the last frame 9"),
+      std::string::npos);
 }
 
 TEST(ReplayTimeline, ChecksThatNeedTheScenario) {
-  EXPECT_NE(error_of(tandem_header(5) + "set thruster.3 off\n").find("t.replay:7:1: thruster.3: the formation has 2 satellites"),
+  EXPECT_NE(error_of(tandem_header(5) + "set thruster.3 off\n")
+                .find("t.replay:7:1: thruster.3: the formation has 2 satellites"),
             std::string::npos);
-  EXPECT_NE(error_of(tandem_header(5) + "set gravity harmonics\n").find("needs a gravity field file"), std::string::npos);
-  EXPECT_NE(error_of(tandem_header(5, "320x180", false) + "@frame 1\nmouse press left\n").find("need the overlay"), std::string::npos);
+  EXPECT_NE(error_of(tandem_header(5) + "set gravity harmonics\n").find("needs a gravity field file"),
+            std::string::npos);
+  EXPECT_NE(error_of(tandem_header(5, "320x180", false) + "@frame 1\nmouse press left\n").find("need the overlay"),
+            std::string::npos);
   EXPECT_NE(error_of(tandem_header(5) + "click \"Epsilon\"\n").find("target them from frame 1 on"), std::string::npos);
   // The triangle's mean_direction coupling admits the power-1 law only.
   const std::string triangle = "scenario \"" + scenario_asset("triangle.toml").string() + "\"\nframes 5\n";
@@ -84,7 +94,8 @@ TEST(ReplayTimeline, ChecksThatNeedTheScenario) {
 
 TEST(ReplayTimeline, FramesOverrideKeepsTheFirstFrames) {
   const std::string text = tandem_header(10) + "@frame 3\npause\n@frame 8\nresume\n";
-  const ReplayTimeline tl = resolve_replay(parse_replay_text(text, "t.replay", "."), asset_directory(), std::nullopt, 5);
+  const ReplayTimeline tl =
+      resolve_replay(parse_replay_text(text, "t.replay", "."), asset_directory(), std::nullopt, 5);
   EXPECT_EQ(tl.frames, 5);
   EXPECT_EQ(tl.frame_times_tu.size(), 5u);
   EXPECT_FALSE(tl.at.count(8));
@@ -97,8 +108,10 @@ TEST(ReplayTimeline, GatedProducerTakesNextFrameChangesAfterTheFrameIsSeen) {
   const ReplayTimeline tl = timeline_of(tandem_header(6));
   ParameterChange change;
   change.thrusters.push_back({0, false});
-  SnapshotProducer ahead(tl.setup, tl.frame_times_tu, std::vector<long long>(tl.frame_times_tu.size(), 3), 256, {{9, change}}, false);
-  SnapshotProducer gated(tl.setup, tl.frame_times_tu, std::vector<long long>(tl.frame_times_tu.size(), 3), 256, {}, true);
+  SnapshotProducer ahead(tl.setup, tl.frame_times_tu, std::vector<long long>(tl.frame_times_tu.size(), 3), 256,
+                         {{9, change}}, false);
+  SnapshotProducer gated(tl.setup, tl.frame_times_tu, std::vector<long long>(tl.frame_times_tu.size(), 3), 256, {},
+                         true);
   gated.open_frame(0);
   std::vector<Snapshot> a, b;
   while (auto s = ahead.next()) a.push_back(*s);

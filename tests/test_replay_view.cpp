@@ -69,10 +69,11 @@ TEST(ReplayView, ChapterCaptionAndTimeScale) {
   EXPECT_GT(rect->x_max - rect->x_min, 20.0f);
   EXPECT_LT(rect->y_min, 20.0f);  // at the top
   EXPECT_EQ(scene.overlay().time_scale(), 2.5e6);
-  EXPECT_FALSE(matches_golden(crop(captioned, {static_cast<int>(rect->x_min), static_cast<int>(rect->y_min),
-                                               static_cast<int>(rect->x_max - rect->x_min), static_cast<int>(rect->y_max - rect->y_min)}),
-                              crop(plain, {static_cast<int>(rect->x_min), static_cast<int>(rect->y_min),
-                                           static_cast<int>(rect->x_max - rect->x_min), static_cast<int>(rect->y_max - rect->y_min)})));
+  EXPECT_FALSE(matches_golden(
+      crop(captioned, {static_cast<int>(rect->x_min), static_cast<int>(rect->y_min),
+                       static_cast<int>(rect->x_max - rect->x_min), static_cast<int>(rect->y_max - rect->y_min)}),
+      crop(plain, {static_cast<int>(rect->x_min), static_cast<int>(rect->y_min),
+                   static_cast<int>(rect->x_max - rect->x_min), static_cast<int>(rect->y_max - rect->y_min)})));
   scene.overlay().set_chapter("");
   scene.frame();
   EXPECT_FALSE(scene.overlay().widget_rect("Chapter"));

@@ -16,7 +16,8 @@ std::string scenario_text(const std::string& gravity, double duration_tu, const 
                           int satellites = 2) {
   std::ostringstream s;
   s << "title = \"test\"\n[model]\ngravity = \"" << gravity << "\"\n"
-    << "[thrust]\nepsilon = 1e-6\n" << extra_thrust << "\n"
+    << "[thrust]\nepsilon = 1e-6\n"
+    << extra_thrust << "\n"
     << "[formation]\nsatellites = " << satellites << "\na_km = 7000.0\ndelta_a_km = 1.0\ne = 0.01\ni_deg = 30.0\n"
     << "[run]\nduration_tu = " << duration_tu << "\nsample_tu = 0.5\n";
   return s.str();
@@ -40,7 +41,8 @@ std::string without_wall_time(const std::string& json) {
 TEST(RunCommand, WritesTheDocumentedColumnsAndFields) {
   TempDir dir;
   write_text(dir / "s.toml", scenario_text("j2", 20.0, "", 3));
-  const auto r = run_formflight("run '" + (dir / "s.toml").string() + "' --out '" + (dir / "out").string() + "' --quiet");
+  const auto r =
+      run_formflight("run '" + (dir / "s.toml").string() + "' --out '" + (dir / "out").string() + "' --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto csv = lines_of(read_text(dir / "out" / "timeseries.csv"));
   ASSERT_EQ(csv.size(), 1u + 41u);  // header + t = 0, 0.5, ..., 20
@@ -62,7 +64,8 @@ TEST(RunCommand, SameInputsGiveTheSameBytes) {
   TempDir dir;
   write_text(dir / "s.toml", scenario_text("j2", 50.0));
   for (const char* out : {"a", "b"}) {
-    const auto r = run_formflight("run '" + (dir / "s.toml").string() + "' --out '" + (dir / out).string() + "' --quiet");
+    const auto r =
+        run_formflight("run '" + (dir / "s.toml").string() + "' --out '" + (dir / out).string() + "' --quiet");
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   EXPECT_EQ(read_text(dir / "a" / "timeseries.csv"), read_text(dir / "b" / "timeseries.csv"));
@@ -147,7 +150,8 @@ TEST(RunCommand, ImpactStopsWithExitThreeAndTheLastGoodState) {
   std::string text = scenario_text("point", 50.0);
   text.replace(text.find("epsilon = 1e-6"), 14, "epsilon = 0.3");
   write_text(dir / "s.toml", text);
-  const auto r = run_formflight("run '" + (dir / "s.toml").string() + "' --out '" + (dir / "out").string() + "' --quiet");
+  const auto r =
+      run_formflight("run '" + (dir / "s.toml").string() + "' --out '" + (dir / "out").string() + "' --quiet");
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.err.find("impact"), std::string::npos) << r.err;
   const std::string summary = read_text(dir / "out" / "summary.json");
@@ -167,7 +171,8 @@ TEST(RunCommand, EscapeStopsWithExitThreeAsHyperbolic) {
              "[formation]\nsatellites = 2\na_km = 7000.0\ndelta_a_km = 0.0\ne = 0.0\ni_deg = 30.0\n"
              "[[satellite]]\nindex = 2\nmean_anomaly_deg = 0.0\n"
              "[run]\nduration_tu = 5.0\nsample_tu = 0.05\n");
-  const auto r = run_formflight("run '" + (dir / "s.toml").string() + "' --out '" + (dir / "out").string() + "' --quiet");
+  const auto r =
+      run_formflight("run '" + (dir / "s.toml").string() + "' --out '" + (dir / "out").string() + "' --quiet");
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.err.find("hyperbolic"), std::string::npos) << r.err;
   const std::string summary = read_text(dir / "out" / "summary.json");

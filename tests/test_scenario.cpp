@@ -185,7 +185,8 @@ TEST(Scenario, HarmonicsDefaults) {
 
 TEST(Scenario, FieldPathsResolveAgainstTheScenarioFolder) {
   auto field_of = [](const std::string& field) {
-    return parse("title = \"t\"\n[model]\ngravity = \"harmonics\"\nfield = \"" + field + "\"\n[run]\nduration_tu = 1\n");
+    return parse("title = \"t\"\n[model]\ngravity = \"harmonics\"\nfield = \"" + field +
+                 "\"\n[run]\nduration_tu = 1\n");
   };
   EXPECT_EQ(field_of("local.gfc").gravity.field_path, (scratch().base_dir / "local.gfc").string());
   EXPECT_EQ(field_of("fields/sub.gfc").gravity.field_path, (scratch().base_dir / "fields" / "sub.gfc").string());
@@ -217,7 +218,8 @@ TEST(Scenario, UnitConversionsAndAlternatives) {
   EXPECT_TRUE(parse("title = \"t\"\n[thrust]\nterms = []\n[run]\nduration_tu = 1\n").thrust.terms.empty());
   EXPECT_EQ(parse("title = \"t\"\n[thrust]\nthrusters = []\n[run]\nduration_tu = 1\n").thrust.has_thruster,
             (std::vector<bool>{false, false}));
-  EXPECT_TRUE(parse("title = \"t\"\n[thrust]\nthrusters = \"all\"\n[run]\nduration_tu = 1\n").thrust.has_thruster.empty());
+  EXPECT_TRUE(
+      parse("title = \"t\"\n[thrust]\nthrusters = \"all\"\n[run]\nduration_tu = 1\n").thrust.has_thruster.empty());
   // A run shorter than the default sampling interval is sampled at its end.
   EXPECT_EQ(parse("title = \"t\"\n[run]\nduration_tu = 0.2\n").run.sample_tu, 0.2);
   // Integers where floats are expected.
@@ -269,7 +271,8 @@ std::filesystem::path shipped(const std::string& name) {
 TEST(ShippedScenarios, EveryFileParses) {
   const std::filesystem::path assets = FORMFLIGHT_ASSET_DIR;
   std::set<std::string> names;
-  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(FORMFLIGHT_ASSET_DIR) / "scenarios")) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::filesystem::path(FORMFLIGHT_ASSET_DIR) / "scenarios")) {
     if (entry.path().extension() != ".toml") continue;
     names.insert(entry.path().filename().string());
     EXPECT_NO_THROW({
@@ -277,11 +280,19 @@ TEST(ShippedScenarios, EveryFileParses) {
       EXPECT_FALSE(s.title.empty());
     }) << entry.path();
   }
-  const std::set<std::string> expected = {
-      "tandem.toml",          "tandem_two_body.toml",     "tandem_j2.toml",       "tandem_full_i10.toml",
-      "tandem_full_i30.toml", "tandem_full_i50.toml",     "tandem_full_i70.toml", "tandem_full_i90.toml",
-      "tandem_one_thruster.toml", "tandem_attractive.toml", "triangle.toml",      "triangle_noisy.toml",
-      "cluster6.toml"};
+  const std::set<std::string> expected = {"tandem.toml",
+                                          "tandem_two_body.toml",
+                                          "tandem_j2.toml",
+                                          "tandem_full_i10.toml",
+                                          "tandem_full_i30.toml",
+                                          "tandem_full_i50.toml",
+                                          "tandem_full_i70.toml",
+                                          "tandem_full_i90.toml",
+                                          "tandem_one_thruster.toml",
+                                          "tandem_attractive.toml",
+                                          "triangle.toml",
+                                          "triangle_noisy.toml",
+                                          "cluster6.toml"};
   EXPECT_EQ(names, expected);
 }
 
@@ -303,7 +314,8 @@ TEST(ShippedScenarios, ContentsMatchThePaper) {
     EXPECT_EQ(full.formation.i_deg, i);
     EXPECT_EQ(full.run.duration_tu, 1e5);
   }
-  EXPECT_EQ(load_scenario(shipped("tandem_one_thruster.toml"), assets).thrust.has_thruster, (std::vector<bool>{false, true}));
+  EXPECT_EQ(load_scenario(shipped("tandem_one_thruster.toml"), assets).thrust.has_thruster,
+            (std::vector<bool>{false, true}));
   EXPECT_EQ(load_scenario(shipped("triangle.toml"), assets).formation.satellites, 3);
   EXPECT_EQ(load_scenario(shipped("triangle_noisy.toml"), assets).thrust.direction_noise, 0.1);
   EXPECT_EQ(load_scenario(shipped("cluster6.toml"), assets).formation.satellites, 6);

@@ -27,10 +27,10 @@ TEST(ScenarioErrorCheck, RejectsWrongPositionWrongMessageAndNoError) {
   const std::string text = with_title_and_run("[formation]\ne = 1.5");
   // The error is at line 3, column 5.
   EXPECT_TRUE(fails_at(text, 3, 5, "eccentricity"));
-  EXPECT_FALSE(fails_at(text, 4, 5, "eccentricity"));  // wrong line
-  EXPECT_FALSE(fails_at(text, 3, 4, "eccentricity"));  // wrong column
-  EXPECT_FALSE(fails_at(text, 3, 5, "inclination"));   // wrong message
-  EXPECT_FALSE(fails_at(with_title_and_run("[formation]\ne = 0.5"), 1, 1, ""));  // no error at all
+  EXPECT_FALSE(fails_at(text, 4, 5, "eccentricity"));                                           // wrong line
+  EXPECT_FALSE(fails_at(text, 3, 4, "eccentricity"));                                           // wrong column
+  EXPECT_FALSE(fails_at(text, 3, 5, "inclination"));                                            // wrong message
+  EXPECT_FALSE(fails_at(with_title_and_run("[formation]\ne = 0.5"), 1, 1, ""));                 // no error at all
   EXPECT_FALSE(fails_at_marker(with_title_and_run("[formation]\ne = @1.5@"), "eccentricity"));  // two markers
   EXPECT_FALSE(fails_at_marker(with_title_and_run("[formation]\n@e = 1.5"), "eccentricity"));   // marker misplaced
 }
@@ -75,7 +75,8 @@ TEST(ScenarioErrors, NonFiniteNumbersAnywhere) {
   EXPECT_TRUE(body_fails("[thrust]\nepsilon = @nan", "must be finite"));
   EXPECT_TRUE(body_fails("[thrust]\nterms = [[1, @nan]]", "coefficient c_n: must be finite"));
   EXPECT_TRUE(body_fails("[integrator]\ntolerance = @nan", "must be finite"));
-  EXPECT_TRUE(body_fails("[[satellite]]\nindex = 1\nr_km = [7000, @inf, 0]\nv_kmps = [0, 7.5, 0]", "r_km[1]: must be finite"));
+  EXPECT_TRUE(
+      body_fails("[[satellite]]\nindex = 1\nr_km = [7000, @inf, 0]\nv_kmps = [0, 7.5, 0]", "r_km[1]: must be finite"));
   EXPECT_TRUE(fails_at_marker("title = \"t\"\n[run]\nduration_tu = @nan\n", "must be finite"));
   EXPECT_TRUE(fails_at_marker("title = \"t\"\n[run]\nduration_tu = 10\nsample_tu = @inf\n", "must be finite"));
 }
@@ -94,8 +95,8 @@ TEST(ScenarioErrors, FormationRanges) {
   EXPECT_TRUE(body_fails("[formation]\na_km = @6400", "perigee a (1 - e) = 6336 km is below"));
   // The recipe's later satellites differ by delta_a.
   EXPECT_TRUE(body_fails("[formation]\na_km = 6500\ne = 0\ndelta_a_km = @-150", "satellite 2 gets a = 6350 km"));
-  EXPECT_TRUE(body_fails("[formation]\nsatellites = 3\na_km = 6500\ne = 0\ndelta_a_km = @-70",
-                         "satellite 3 gets a = 6360 km"));
+  EXPECT_TRUE(
+      body_fails("[formation]\nsatellites = 3\na_km = 6500\ne = 0\ndelta_a_km = @-70", "satellite 3 gets a = 6360 km"));
 }
 
 // ---- [[satellite]] ----
@@ -104,7 +105,8 @@ TEST(ScenarioErrors, SatelliteOverrides) {
   EXPECT_TRUE(body_fails("@[[satellite]]\ne = 0.02", "missing satellite.index"));
   EXPECT_TRUE(body_fails("[[satellite]]\nindex = @3\ne = 0.02", "must be in [1, 2] (formation.satellites), got 3"));
   EXPECT_TRUE(body_fails("[[satellite]]\nindex = @0\ne = 0.02", "got 0"));
-  EXPECT_TRUE(body_fails("[[satellite]]\nindex = 2\ne = 0.02\n[[satellite]]\nindex = @2\ne = 0.03", "satellite 2 is given twice"));
+  EXPECT_TRUE(body_fails("[[satellite]]\nindex = 2\ne = 0.02\n[[satellite]]\nindex = @2\ne = 0.03",
+                         "satellite 2 is given twice"));
   EXPECT_TRUE(body_fails("[[satellite]]\nindex = @1.0", "expected an integer"));
   EXPECT_TRUE(body_fails("@[[satellite]]\nindex = 1", "gives neither orbital elements nor r_km and v_kmps"));
   // Elements and a state exclude each other: reported at the later of the two.
@@ -117,7 +119,8 @@ TEST(ScenarioErrors, SatelliteOverrides) {
   EXPECT_TRUE(body_fails("[[satellite]]\nindex = 1\nr_km = @[7000, 0]\nv_kmps = [0, 7.5, 0]", "expected 3 numbers"));
   EXPECT_TRUE(body_fails("[[satellite]]\nindex = 1\nr_km = [7000, @\"0\", 0]\nv_kmps = [0, 7.5, 0]",
                          "satellite.r_km[1]: expected a number"));
-  EXPECT_TRUE(body_fails("[[satellite]]\nindex = 1\nr_km = @[6000, 0, 0]\nv_kmps = [0, 8, 0]", "|r| = 6000 km is not above"));
+  EXPECT_TRUE(
+      body_fails("[[satellite]]\nindex = 1\nr_km = @[6000, 0, 0]\nv_kmps = [0, 8, 0]", "|r| = 6000 km is not above"));
   // Escape speed at 7000 km is 10.67 km/s.
   EXPECT_TRUE(body_fails("[[satellite]]\nindex = 1\nr_km = [7000, 0, 0]\nv_kmps = @[0, 11, 0]", "not a bound orbit"));
   // 7000 km with 6 km/s is an apogee state with a perigee far inside the Earth.
@@ -132,11 +135,14 @@ TEST(ScenarioErrors, SatelliteOverrides) {
 // ---- [model] ----
 
 TEST(ScenarioErrors, ModelKindsBodiesAndField) {
-  EXPECT_TRUE(body_fails("[model]\ngravity = @\"egm\"", "unknown gravity model \"egm\"; valid: \"point\", \"j2\", \"harmonics\""));
-  EXPECT_TRUE(body_fails("[model]\nthird_bodies = [\"sun\", @\"mars\"]", "unknown body \"mars\"; valid: \"sun\", \"moon\""));
+  EXPECT_TRUE(body_fails("[model]\ngravity = @\"egm\"",
+                         "unknown gravity model \"egm\"; valid: \"point\", \"j2\", \"harmonics\""));
+  EXPECT_TRUE(
+      body_fails("[model]\nthird_bodies = [\"sun\", @\"mars\"]", "unknown body \"mars\"; valid: \"sun\", \"moon\""));
   EXPECT_TRUE(body_fails("[model]\nthird_bodies = [\"sun\", \"moon\", @\"sun\"]", "\"sun\" is listed twice"));
   EXPECT_TRUE(body_fails("[model]\nthird_bodies = [@1]", "third_bodies[0]: expected a string"));
-  EXPECT_TRUE(body_fails("[model]\ngravity = \"j2\"\ndegree = @10", "model.degree: is used only with gravity = \"harmonics\""));
+  EXPECT_TRUE(
+      body_fails("[model]\ngravity = \"j2\"\ndegree = @10", "model.degree: is used only with gravity = \"harmonics\""));
   EXPECT_TRUE(body_fails("[model]\nfield = @\"egm96_to36\"", "is used only with gravity = \"harmonics\""));
   EXPECT_TRUE(body_fails("[model]\ngravity = \"harmonics\"\nfield = @\"nosuch\"", "gravity field file not found"));
   EXPECT_TRUE(body_fails("[model]\ngravity = \"harmonics\"\nfield = @\"missing/x.gfc\"", "missing/x.gfc"));
@@ -179,7 +185,8 @@ TEST(ScenarioErrors, DegreeAboveTheFieldFilesDegreeViaHook) {
 }
 
 TEST(ScenarioErrors, Epoch) {
-  EXPECT_TRUE(body_fails("[model]\nepoch = @\"2015-01-01 00:00:00\"", "expected YYYY-MM-DD or YYYY-MM-DDThh:mm:ss[.fff] (TT)"));
+  EXPECT_TRUE(
+      body_fails("[model]\nepoch = @\"2015-01-01 00:00:00\"", "expected YYYY-MM-DD or YYYY-MM-DDThh:mm:ss[.fff] (TT)"));
   EXPECT_TRUE(body_fails("[model]\nepoch = @\"2015-01-01T00:00:00.\"", "expected YYYY-MM-DD"));
   EXPECT_TRUE(body_fails("[model]\nepoch = @\"2015-01-01T00:00:00Z\"", "a trailing 'Z' marks UTC, but epochs are TT"));
   EXPECT_TRUE(body_fails("[model]\nepoch = @\"2015-13-01T00:00:00\"", "month 13 is out of range 01..12"));
@@ -197,13 +204,15 @@ TEST(ScenarioErrors, Epoch) {
 // ---- [thrust] ----
 
 TEST(ScenarioErrors, ThrustLaw) {
-  EXPECT_TRUE(body_fails("[thrust]\nepsilon = 1e-6\nepsilon_mps2 = @1e-5", "thrust.epsilon and thrust.epsilon_mps2 exclude"));
+  EXPECT_TRUE(
+      body_fails("[thrust]\nepsilon = 1e-6\nepsilon_mps2 = @1e-5", "thrust.epsilon and thrust.epsilon_mps2 exclude"));
   EXPECT_TRUE(body_fails("[thrust]\nepsilon_mps2 = 1e-5\nepsilon = @1e-6", "exclude each other"));
   EXPECT_TRUE(body_fails("[thrust]\nterms = [[1, 1e-6]]\npower = @2", "thrust.power and thrust.terms exclude"));
   EXPECT_TRUE(body_fails("[thrust]\nepsilon = 1e-6\nterms = @[[1, 1e-6]]", "thrust.epsilon and thrust.terms exclude"));
   EXPECT_TRUE(body_fails("[thrust]\nepsilon_mps2 = 1e-5\nterms = @[[1, 1e-6]]", "exclude"));
   EXPECT_TRUE(body_fails("[thrust]\npower = @0", "must not be 0"));
-  EXPECT_TRUE(body_fails("[thrust]\nepsilon_mps2 = 1e-5\npower = @2", "epsilon_mps2 is an acceleration and needs power = 1"));
+  EXPECT_TRUE(
+      body_fails("[thrust]\nepsilon_mps2 = 1e-5\npower = @2", "epsilon_mps2 is an acceleration and needs power = 1"));
   EXPECT_TRUE(body_fails("[thrust]\nterms = [[1, 1e-6], [@0, 1e-6]]", "thrust.terms[1]: power n = 0"));
   EXPECT_TRUE(body_fails("[thrust]\nterms = [[1, 1e-6], [@1, 2e-6]]", "power n = 1 is given twice"));
   EXPECT_TRUE(body_fails("[thrust]\nterms = [@[1, 1e-6, 3]]", "expected [n, c_n], got 3 values"));
@@ -212,7 +221,8 @@ TEST(ScenarioErrors, ThrustLaw) {
 }
 
 TEST(ScenarioErrors, ThrustersCouplingNoiseSeed) {
-  EXPECT_TRUE(body_fails("[thrust]\nthrusters = [@3]", "satellite index must be in [1, 2] (formation.satellites), got 3"));
+  EXPECT_TRUE(
+      body_fails("[thrust]\nthrusters = [@3]", "satellite index must be in [1, 2] (formation.satellites), got 3"));
   EXPECT_TRUE(body_fails("[thrust]\nthrusters = [@0]", "got 0"));
   EXPECT_TRUE(body_fails("[thrust]\nthrusters = [2, @2]", "satellite 2 is listed twice"));
   EXPECT_TRUE(body_fails("[thrust]\nthrusters = [@1.0]", "thrust.thrusters[0]: expected an integer"));
@@ -220,7 +230,8 @@ TEST(ScenarioErrors, ThrustersCouplingNoiseSeed) {
   EXPECT_TRUE(body_fails("[thrust]\nthrusters = @2", "expected \"all\" or a list of 1-based satellite indices"));
   // The index range follows formation.satellites.
   EXPECT_TRUE(body_fails("[formation]\nsatellites = 3\n[thrust]\nthrusters = [3, @4]", "must be in [1, 3]"));
-  EXPECT_TRUE(body_fails("[thrust]\ncoupling = @\"nearest\"", "unknown coupling \"nearest\"; valid: \"mean_direction\", \"pairwise\""));
+  EXPECT_TRUE(body_fails("[thrust]\ncoupling = @\"nearest\"",
+                         "unknown coupling \"nearest\"; valid: \"mean_direction\", \"pairwise\""));
   EXPECT_TRUE(body_fails("[thrust]\ndirection_noise = @1.0", "must be a fraction in [0, 1), got 1"));
   EXPECT_TRUE(body_fails("[thrust]\ndirection_noise = @-0.1", "must be a fraction in [0, 1)"));
   EXPECT_TRUE(body_fails("[thrust]\nseed = @-1", "must be a non-negative integer"));
@@ -245,7 +256,8 @@ TEST(ScenarioErrors, RunDurationAndSampling) {
   EXPECT_TRUE(fails_at_marker(t + "[run]\nduration_tu = 10\nduration_days = @1\n", "exclude each other"));
   EXPECT_TRUE(fails_at_marker(t + "[run]\nduration_tu = 10\nsample_tu = @0\n", "run.sample_tu: must be positive"));
   EXPECT_TRUE(fails_at_marker(t + "[run]\nduration_tu = 10\nsample_tu = @-0.5\n", "must be positive"));
-  EXPECT_TRUE(fails_at_marker(t + "[run]\nduration_tu = 10\nsample_tu = @11\n", "11 tu exceeds the run's duration 10 tu"));
+  EXPECT_TRUE(
+      fails_at_marker(t + "[run]\nduration_tu = 10\nsample_tu = @11\n", "11 tu exceeds the run's duration 10 tu"));
   EXPECT_NO_THROW(parse(t + "[run]\nduration_tu = 10\nsample_tu = 10\n"));
 }
 
@@ -254,7 +266,8 @@ TEST(ScenarioErrors, MissingRequiredKeys) {
   EXPECT_TRUE(fails_at("[run]\nduration_tu = 1\n", 1, 1, "missing required key 'title'"));
   EXPECT_TRUE(fails_at_marker("title = @\"\"\n[run]\nduration_tu = 1\n", "title: must not be empty"));
   EXPECT_TRUE(fails_at("title = \"t\"\n[formation]\ne = 0.01\n", 1, 1, "missing [run] table"));
-  EXPECT_TRUE(fails_at_marker("title = \"t\"\n\n@[run]\nsample_tu = 0.5\n", "[run]: missing required key run.duration_tu"));
+  EXPECT_TRUE(
+      fails_at_marker("title = \"t\"\n\n@[run]\nsample_tu = 0.5\n", "[run]: missing required key run.duration_tu"));
   EXPECT_TRUE(fails_at_marker("title = \"t\"\nrun = @{ sample_tu = 0.5 }\n", "missing required key run.duration_tu"));
 }
 
@@ -316,9 +329,13 @@ TEST(ScenarioErrors, DocumentedExamplesHold) {
   const std::string& example = blocks[0];
   EXPECT_NO_THROW(parse(example));
   EXPECT_EQ(parse(example.substr(0, example.find("[model]")) + "[formation]\nsatellites = 3\n[run]\nduration_tu = 1\n" +
-                  blocks[1]).overrides.size(), 2u);
-  EXPECT_TRUE(fails_at(replaced(example, "a_km", "a_kn"), 11, 1, "unknown key 'a_kn' in [formation]; did you mean 'a_km'?"));
-  EXPECT_TRUE(fails_at(replaced(example, "e = 0.01", "e = 1.2"), 13, 5, "formation.e: eccentricity must be in [0, 1), got 1.2"));
+                  blocks[1])
+                .overrides.size(),
+            2u);
+  EXPECT_TRUE(
+      fails_at(replaced(example, "a_km", "a_kn"), 11, 1, "unknown key 'a_kn' in [formation]; did you mean 'a_km'?"));
+  EXPECT_TRUE(fails_at(replaced(example, "e = 0.01", "e = 1.2"), 13, 5,
+                       "formation.e: eccentricity must be in [0, 1), got 1.2"));
   EXPECT_TRUE(fails_at(replaced(example, "duration_tu = 3000.0", ""), 16, 1,
                        "[run]: missing required key run.duration_tu (or run.duration_days)"));
 }

@@ -64,12 +64,14 @@ inline testing::AssertionResult fails_at(std::string_view text, int line, int co
   try {
     parse(text);
   } catch (const ScenarioError& e) {
-    const std::string prefix = std::string(kSourceName) + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
+    const std::string prefix =
+        std::string(kSourceName) + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
     if (e.line() != line || e.column() != column) {
       return testing::AssertionFailure() << "error at " << e.line() << ":" << e.column() << ", expected " << line << ":"
                                          << column << " (" << e.what() << ")";
     }
-    if (std::string(e.what()) != prefix + e.message()) return testing::AssertionFailure() << "what() is \"" << e.what() << "\"";
+    if (std::string(e.what()) != prefix + e.message())
+      return testing::AssertionFailure() << "what() is \"" << e.what() << "\"";
     if (e.file() != kSourceName) return testing::AssertionFailure() << "file() is \"" << e.file() << "\"";
     if (e.message().find(fragment) == std::string::npos) {
       return testing::AssertionFailure() << "message \"" << e.message() << "\" lacks \"" << fragment << "\"";

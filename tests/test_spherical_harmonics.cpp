@@ -20,7 +20,6 @@
 #include "sim/spherical_harmonics.hpp"
 #include "sim/units.hpp"
 
-
 namespace {
 
 using ff::SphericalHarmonicGravity;
@@ -40,7 +39,9 @@ ff::EarthRotation frozen(double eta0_rad = 0.0) { return ff::EarthRotation(eta0_
 class Uniform {
  public:
   explicit Uniform(std::uint64_t seed) : engine_(seed) {}
-  double operator()(double lo, double hi) { return lo + (hi - lo) * (static_cast<double>(engine_() >> 11) * 0x1.0p-53); }
+  double operator()(double lo, double hi) {
+    return lo + (hi - lo) * (static_cast<double>(engine_() >> 11) * 0x1.0p-53);
+  }
 
  private:
   std::mt19937_64 engine_;
@@ -57,7 +58,7 @@ Vec3 from_spherical(double r, double lat_deg, double lon_deg) {
 std::vector<Vec3> test_points() {
   std::vector<Vec3> points;
   const double radii[] = {1.0, 1.05, 1.12, 1.3};
-  const double latitudes[] = {-90.0, -89.999, -89.999999, -89.999999999, -75.0, -54.7, -35.26, -10.0, 0.0,
+  const double latitudes[] = {-90.0, -89.999, -89.999999, -89.999999999, -75.0, -54.7,        -35.26,    -10.0, 0.0,
                               3.0,   22.5,    35.26,      60.0,          80.0,  89.999999999, 89.999999, 89.999};
   for (double r : radii) {
     points.emplace_back(0.0, 0.0, r);  // the poles, exactly
@@ -122,8 +123,10 @@ Agreement compare(const SphericalHarmonicGravity& model, const Reference& refere
     const double r = p.norm();
     const double rho = model.radius() / r;
     const double potential_scale = model.mu() / r * rho * rho * c20_scale;
-    agreement.max_potential = std::max(agreement.max_potential, std::abs(ours.potential - theirs.potential) / potential_scale);
-    agreement.max_gradient = std::max(agreement.max_gradient, (ours.gradient - theirs.gradient).norm() / theirs.gradient.norm());
+    agreement.max_potential =
+        std::max(agreement.max_potential, std::abs(ours.potential - theirs.potential) / potential_scale);
+    agreement.max_gradient =
+        std::max(agreement.max_gradient, (ours.gradient - theirs.gradient).norm() / theirs.gradient.norm());
   }
   return agreement;
 }
@@ -176,8 +179,8 @@ TEST(SphericalHarmonics, HighDegreeSyntheticFieldAgreesWithGeographicLib) {
   const SphericalHarmonicGravity model(field, kDegree, kDegree, frozen());
   const GeographicReference reference(field, kDegree, model.mu(), model.radius());
   const Agreement agreement = compare(model, reference, test_points(), c20_scale(field));
-  std::printf("synthetic 150x150 vs GeographicLib: max rel. error potential %.3g, gradient %.3g\n", agreement.max_potential,
-              agreement.max_gradient);
+  std::printf("synthetic 150x150 vs GeographicLib: max rel. error potential %.3g, gradient %.3g\n",
+              agreement.max_potential, agreement.max_gradient);
   // 11000 terms instead of 700, with the same per-term rounding: five times the room.
   EXPECT_TRUE(agreement.within(1e-13));
 }
@@ -313,7 +316,8 @@ TEST(SphericalHarmonics, RotatingFieldRepeatsAfterOneTurn) {
   std::vector<Vec3> points = test_points();
   points.resize(100);
   const double t0 = 12.345;
-  const double worst = max_relative_difference(accelerations(model, t0 + kSiderealPeriodTu, points), accelerations(model, t0, points));
+  const double worst =
+      max_relative_difference(accelerations(model, t0 + kSiderealPeriodTu, points), accelerations(model, t0, points));
   std::printf("rotating field, t and t + 2 pi / n_E: max rel. difference %.3g\n", worst);
   EXPECT_LE(worst, kPeriodTolerance);
 }
@@ -383,7 +387,8 @@ SphericalHarmonicGravity::FixedValue plain_pines(const ff::GravityField& field, 
   const double inv_r = 1.0 / std::sqrt(p.x() * p.x() + p.y() * p.y() + p.z() * p.z());
   const double s = p.x() * inv_r, t = p.y() * inv_r, u = p.z() * inv_r;
   const double rho = radius * inv_r, rho_u = rho * u, rho2 = rho * rho;
-  double zr = 1.0, zi = 0.0, zr1 = 0.0, zi1 = 0.0, v = 0.0, ds_total = 0.0, dt_total = 0.0, du_total = 0.0, radial_total = 0.0;
+  double zr = 1.0, zi = 0.0, zr1 = 0.0, zi1 = 0.0, v = 0.0, ds_total = 0.0, dt_total = 0.0, du_total = 0.0,
+         radial_total = 0.0;
   double rho_j = 1.0, diagonal = 1.0;
   for (int j = 0; j <= std::min(order + 1, degree); ++j) {
     if (j > 0) {
@@ -434,7 +439,8 @@ SphericalHarmonicGravity::FixedValue plain_pines(const ff::GravityField& field, 
   }
   const double mu_over_r = mu * inv_r, scale = mu_over_r * inv_r;
   const double radial = radial_total + u * du_total;
-  return {mu_over_r * v, Vec3(scale * (ds_total - s * radial), scale * (dt_total - t * radial), scale * (du_total - u * radial))};
+  return {mu_over_r * v,
+          Vec3(scale * (ds_total - s * radial), scale * (dt_total - t * radial), scale * (du_total - u * radial))};
 }
 
 // The check shared by the real test and the deliberately failing one: bitwise equality.
@@ -451,7 +457,8 @@ TEST(SphericalHarmonics, PackedEvaluationIsBitwiseThePlainLoop) {
     const SphericalHarmonicGravity model(egm96(), degree, order, frozen());
     int mismatches = 0;
     for (const Vec3& p : points)
-      mismatches += !bitwise_equal(model.evaluate_fixed(p), plain_pines(egm96(), degree, order, model.mu(), model.radius(), p));
+      mismatches +=
+          !bitwise_equal(model.evaluate_fixed(p), plain_pines(egm96(), degree, order, model.mu(), model.radius(), p));
     EXPECT_EQ(mismatches, 0) << degree << "x" << order;
   }
 }
@@ -461,7 +468,8 @@ TEST(SphericalHarmonics, BitwiseCheckRejectsAOneUlpShift) {
   const SphericalHarmonicGravity model(egm96(), 36, 36, frozen());
   const Vec3 p = from_spherical(1.1, 20.0, 30.0);
   const Vec3 shifted(std::nextafter(p.x(), 2.0), p.y(), p.z());
-  EXPECT_FALSE(bitwise_equal(model.evaluate_fixed(p), plain_pines(egm96(), 36, 36, model.mu(), model.radius(), shifted)));
+  EXPECT_FALSE(
+      bitwise_equal(model.evaluate_fixed(p), plain_pines(egm96(), 36, 36, model.mu(), model.radius(), shifted)));
 }
 
 TEST(SphericalHarmonics, AccelerationDoesNotAllocate) {

@@ -191,8 +191,8 @@ TEST(TheoryCommand, JsonWithPeriodForBothAndOneThruster) {
   const double expected = ff::theory::theta_period_tu_km(7000.0, 0.02, {&term, 1}, ff::theory::kBothThrustersFactor);
   EXPECT_TRUE(number_member_is(both_doc, "theta_period_tu", expected));
   const double period_tu = both_doc.find("theta_period_tu")->number;
-  EXPECT_NEAR(period_tu, 712.0, 1.0);                                        // PHYSICS.md: about 712 tu
-  EXPECT_NEAR(both_doc.find("theta_period_days")->number, 6.6, 0.05);        // and 6.6 days
+  EXPECT_NEAR(period_tu, 712.0, 1.0);                                  // PHYSICS.md: about 712 tu
+  EXPECT_NEAR(both_doc.find("theta_period_days")->number, 6.6, 0.05);  // and 6.6 days
   EXPECT_TRUE(number_member_is(both_doc, "thrusters_factor", 6.0));
   EXPECT_EQ(both_doc.find("thrusters")->text, "all");
   EXPECT_EQ(one_doc.find("thrusters")->text, "one");
@@ -212,8 +212,8 @@ TEST(TheoryCommand, TablePrintsCoefficientsAndPeriod) {
   const CommandResult result = run_theory("--a-km 7000 --etilde 0.02 --epsilon 1e-6");
   ASSERT_EQ(result.exit_code, ff::kExitOk);
   // 12 significant digits of the computed values (see test_theory for their references).
-  for (const char* text : {"mean_delta_coeff", "1.54196442519", "0.142587362480", "1.71104834976",
-                           "d2_by_power", "theta_period_tu", "711.648967479"})
+  for (const char* text : {"mean_delta_coeff", "1.54196442519", "0.142587362480", "1.71104834976", "d2_by_power",
+                           "theta_period_tu", "711.648967479"})
     EXPECT_NE(result.output.find(text), std::string::npos) << text;
 }
 

@@ -1,8 +1,8 @@
 // Third-body (Sun, Moon) tidal acceleration (sim/third_body.hpp).
 #include "sim/third_body.hpp"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "allocation_counter.hpp"
 
@@ -17,7 +17,6 @@
 
 #include "sim/epoch.hpp"
 #include "sim/units.hpp"
-
 
 namespace {
 

@@ -48,7 +48,8 @@ Outcome run_triangle(const std::string& method, double tolerance) {
   for (int k = 1; k * 0.05 <= kEndTu; ++k) {
     EXPECT_EQ(sim.advance_to(k * 0.05), RunStatus::ok);
     if (k * 0.05 > 4200.0 && k * 0.05 < 4320.0)
-      o.min_distance_13_km = std::min(o.min_distance_13_km, units::re_to_km((sim.state().r[2] - sim.state().r[0]).norm()));
+      o.min_distance_13_km =
+          std::min(o.min_distance_13_km, units::re_to_km((sim.state().r[2] - sim.state().r[0]).norm()));
   }
   for (std::size_t j = 1; j < 3; ++j)
     o.hill_km.push_back(units::re_to_km(1.0) * hill_position(sim.state(), 0, sim.state().r[0], j));

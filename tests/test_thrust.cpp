@@ -20,7 +20,6 @@
 #include "sim/thrust.hpp"
 #include "sim/thrust_noise.hpp"
 
-
 namespace ff {
 namespace {
 
@@ -82,7 +81,8 @@ TEST(ThrustConstantLaw, MagnitudeIsEpsilonForBothCouplings) {
         for (std::size_t n : {2u, 3u, 6u}) {
           const std::vector<Vec3> r = random_formation(generator, n, scale);
           ThrustForce mean(constant_law(epsilon, ThrustCoupling::mean_direction), n);
-          for (const Vec3& a : accelerations(mean, r)) worst_mean = std::max(worst_mean, magnitude_error_eps(a, epsilon));
+          for (const Vec3& a : accelerations(mean, r))
+            worst_mean = std::max(worst_mean, magnitude_error_eps(a, epsilon));
           if (n == 2) {  // pairwise sums the pair forces; only for N = 2 is the magnitude epsilon
             ThrustForce pairwise(constant_law(epsilon, ThrustCoupling::pairwise), n);
             for (const Vec3& a : accelerations(pairwise, r)) {
@@ -275,8 +275,8 @@ TEST(ThrustMeanDirection, PointsAlongNormalizedMeanOfUnitVectors) {
     const std::vector<Vec3> a = accelerations(force, r);
     for (std::size_t k = 0; k < 3; ++k) worst = std::max(worst, mean_direction_error(r, k, a[k]));
   }
-  std::printf("mean_direction N = 3: worst angle to the long-double mean direction times |mean| %.3g (%.2f eps)\n", worst,
-              worst / kEps);
+  std::printf("mean_direction N = 3: worst angle to the long-double mean direction times |mean| %.3g (%.2f eps)\n",
+              worst, worst / kEps);
   EXPECT_LE(worst, kDirectionTolerance);
   // The check is live: a direction tilted by 1e-12 rad fails it.
   const std::vector<Vec3> r = random_formation(generator, 3, 1e-4);
@@ -302,7 +302,8 @@ TEST(ThrustMeanDirection, CancelledMeanGivesNoThrust) {
 
 TEST(ThrustCoincident, NoNaN) {
   const std::vector<Vec3> r = {Vec3(1.0, 0.0, 0.0), Vec3(1.0, 0.0, 0.0), Vec3(1.0, 1e-4, 0.0)};
-  for (const auto& law : std::vector<std::vector<PowerTerm>>{{{1.0, 1e-6}}, {{-1.0, 1e-6}}, {{2.0, 1e-6}, {-4.0, 1e-9}}}) {
+  for (const auto& law :
+       std::vector<std::vector<PowerTerm>>{{{1.0, 1e-6}}, {{-1.0, 1e-6}}, {{2.0, 1e-6}, {-4.0, 1e-9}}}) {
     ThrustForce force(config(law, ThrustCoupling::pairwise), 3);
     for (const Vec3& a : accelerations(force, r)) EXPECT_TRUE(a.allFinite());
     EXPECT_TRUE(std::isfinite(force.potential(r)));
@@ -375,7 +376,8 @@ TEST(ThrustNoise, DeterministicBoundedAndKeepsMagnitude) {
   // The factors fill the allowed band: over many satellites some come close to 1 +- noise.
   ThrustForce many(config({{1.0, 1e-6}}, ThrustCoupling::mean_direction, {}, noise, 7), 200);
   double widest = 0.0;
-  for (std::size_t k = 0; k < 200; ++k) widest = std::max(widest, (many.direction_factors(k).array() - 1.0).abs().maxCoeff());
+  for (std::size_t k = 0; k < 200; ++k)
+    widest = std::max(widest, (many.direction_factors(k).array() - 1.0).abs().maxCoeff());
   EXPECT_GT(widest, 0.95 * noise);
   EXPECT_LE(widest, noise);
   // A satellite's factors do not depend on how many satellites follow it.
@@ -391,8 +393,8 @@ TEST(ThrustNoise, CheckRejectsLargerPerturbation) {
   const Vec3 factors(1.05, 0.97, 0.92);
   const Vec3 noisy = clean.cwiseProduct(factors).normalized() * clean.norm();
   EXPECT_TRUE(noise_consistent(noisy, clean, factors, 0.1));
-  EXPECT_FALSE(noise_consistent(noisy, clean, factors, 0.05));                   // a factor beyond the fraction
-  EXPECT_FALSE(noise_consistent(noisy, clean, Vec3(1.05, 0.97, 0.93), 0.1));     // not the direction of d .* f
+  EXPECT_FALSE(noise_consistent(noisy, clean, factors, 0.05));                // a factor beyond the fraction
+  EXPECT_FALSE(noise_consistent(noisy, clean, Vec3(1.05, 0.97, 0.93), 0.1));  // not the direction of d .* f
 }
 
 TEST(ThrustSetters, TakeEffect) {
@@ -447,8 +449,10 @@ TEST(ThrustValidation, InvalidConfigsThrow) {
   EXPECT_NE(message(config({{1.0, INFINITY}}, ThrustCoupling::pairwise), 3).find("coefficient"), std::string::npos);
   EXPECT_NE(message(config({{1.0, 1e-6}}, ThrustCoupling::pairwise, {true, false}), 3).find("has_thruster"),
             std::string::npos);
-  EXPECT_NE(message(config({{1.0, 1e-6}}, ThrustCoupling::pairwise, {}, 1.0), 3).find("direction_noise"), std::string::npos);
-  EXPECT_NE(message(config({{1.0, 1e-6}}, ThrustCoupling::pairwise, {}, -0.1), 3).find("direction_noise"), std::string::npos);
+  EXPECT_NE(message(config({{1.0, 1e-6}}, ThrustCoupling::pairwise, {}, 1.0), 3).find("direction_noise"),
+            std::string::npos);
+  EXPECT_NE(message(config({{1.0, 1e-6}}, ThrustCoupling::pairwise, {}, -0.1), 3).find("direction_noise"),
+            std::string::npos);
   EXPECT_NE(message(config({{1.0, 1e-6}}, ThrustCoupling::pairwise), 0).find("at least one"), std::string::npos);
   // Valid: no terms with mean_direction (no thrust), one satellite.
   EXPECT_EQ(message(config({}, ThrustCoupling::mean_direction), 3), "");
@@ -464,7 +468,8 @@ TEST(ThrustEvaluation, DoesNotAllocate) {
   const std::vector<Vec3> r = random_formation(generator, 6, 1e-4);
   std::vector<Vec3> a(6, Vec3::Zero());
   const ThrustForce pairwise(config({{1.0, 1e-6}, {-1.5, 1e-9}, {0.3, 1e-7}}, ThrustCoupling::pairwise, {}, 0.1), 6);
-  const ThrustForce mean(config({{1.0, 1e-6}}, ThrustCoupling::mean_direction, {true, false, true, true, true, true}, 0.1), 6);
+  const ThrustForce mean(
+      config({{1.0, 1e-6}}, ThrustCoupling::mean_direction, {true, false, true, true, true, true}, 0.1), 6);
   const long before = ff::test::allocations();
   pairwise.add_acceleration(0.0, r, a);
   mean.add_acceleration(0.0, r, a);

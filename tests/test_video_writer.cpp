@@ -119,9 +119,9 @@ double max_colour_error(const DecodedVideo& video, const Expected& e, const Colo
         const Rgb want = pattern(frame, x, y, e.square_shift_px);
         const int c = (y / 2) * (kWidth / 2) + x / 2;
         const RgbD got = to_rgb(video.y[k][y * kWidth + x], video.u[k][c], video.v[k][c], e.matrix);
-        worst = std::max({worst, std::abs(got.r - (want.r + e.colour_offset.r)),
-                          std::abs(got.g - (want.g + e.colour_offset.g)),
-                          std::abs(got.b - (want.b + e.colour_offset.b))});
+        worst =
+            std::max({worst, std::abs(got.r - (want.r + e.colour_offset.r)),
+                      std::abs(got.g - (want.g + e.colour_offset.g)), std::abs(got.b - (want.b + e.colour_offset.b))});
       }
     }
   }
@@ -456,4 +456,3 @@ TEST(FrameSinks, RejectsEmptyNullAndMismatchedSinks) {
 
 }  // namespace
 }  // namespace ff
-

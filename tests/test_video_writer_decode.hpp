@@ -25,7 +25,7 @@ struct DecodedVideo {
   AVColorTransferCharacteristic transfer = AVCOL_TRC_UNSPECIFIED;
   AVRational time_base{0, 1}, avg_frame_rate{0, 1};
   std::int64_t stream_duration = 0, stream_frames = 0, format_duration_us = 0;
-  std::vector<std::int64_t> pts;                // per decoded frame, in presentation order
+  std::vector<std::int64_t> pts;                   // per decoded frame, in presentation order
   std::vector<std::vector<std::uint8_t>> y, u, v;  // packed planes per frame
 };
 

@@ -39,12 +39,12 @@ namespace {
 using State = std::array<double, 12>;
 using Vec = std::array<double, 3>;
 
-constexpr double kGmEarth = 398600.5e9;          // m^3/s^2 (the paper's units: R_E = 6378.137 km, tu = 806.811 s)
-constexpr double kEarthRadius = 6378137.0;       // m
-constexpr double kEarthRate = 7.292115e-5;       // rad/s
-constexpr double kGmSun = 1.32712440018e20;      // m^3/s^2
-constexpr double kGmMoon = 4.902800066e12;       // m^3/s^2
-constexpr double kAu = 149597870700.0;           // m
+constexpr double kGmEarth = 398600.5e9;      // m^3/s^2 (the paper's units: R_E = 6378.137 km, tu = 806.811 s)
+constexpr double kEarthRadius = 6378137.0;   // m
+constexpr double kEarthRate = 7.292115e-5;   // rad/s
+constexpr double kGmSun = 1.32712440018e20;  // m^3/s^2
+constexpr double kGmMoon = 4.902800066e12;   // m^3/s^2
+constexpr double kAu = 149597870700.0;       // m
 constexpr double kThrust = 1e-6 * kGmEarth / (kEarthRadius * kEarthRadius);  // m/s^2
 
 struct Field {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <string>
 
-#include "app/paper_findings.hpp"
 #include "../paper_report_rows.hpp"
 #include "../process_runner.hpp"
+#include "app/paper_findings.hpp"
 
 namespace ff {
 namespace {
@@ -40,8 +40,8 @@ TEST(PaperFull, ReproducesThePapersNumbersOverTwoPointSixYears) {
   EXPECT_TRUE(paper::within(etilde_var, 0.0, 0.05, false));
   EXPECT_GT(ours("e_1 (max - min)/mean, same run"), 10.0 * etilde_var);
   // 1e-6 g holds the pair for 2.6 years: |theta| <= 0.1 rad.
-  EXPECT_TRUE(paper::within(ours("max \\|theta\\| (rad), eps = 1e-6 g over the run, 36x36 + Sun + Moon"), 0.0, 0.1,
-                            false));
+  EXPECT_TRUE(
+      paper::within(ours("max \\|theta\\| (rad), eps = 1e-6 g over the run, 36x36 + Sun + Moon"), 0.0, 0.1, false));
   // Fig. 11: the xz-motion "very small compared with the xy-motion": under 5 %.
   EXPECT_TRUE(paper::within(ours("pair: max \\|cross-track\\| / max \\|along-track\\| on the Fig. 8-11 curves"), 0.0,
                             0.05, false));

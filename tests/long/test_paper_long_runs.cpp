@@ -52,14 +52,14 @@ class FullFieldTandem : public ::testing::TestWithParam<double> {};
 TEST_P(FullFieldTandem, HoldsForTwoPointSixYears) {
   const auto r = run_full_field(GetParam(), {}, 1e5);
   const double deviation = r.pair.theta_period_tu / r.pair.theta_period_analytic_tu - 1.0;
-  std::printf("i = %g deg: theta period %.1f tu (analytic %.1f, %+.2f%%), amplitude %.4f rad, max |theta| %.4f, "
-              "etilde %.5f..%.5f, distance %.1f..%.1f km\n",
-              GetParam(), r.pair.theta_period_tu, r.pair.theta_period_analytic_tu, 100 * deviation,
-              r.pair.theta_amplitude_rad, r.theta_max_abs, r.pair.etilde_min, r.pair.etilde_max,
-              r.pair.distance_min_km, r.pair.distance_max_km);
+  std::printf(
+      "i = %g deg: theta period %.1f tu (analytic %.1f, %+.2f%%), amplitude %.4f rad, max |theta| %.4f, "
+      "etilde %.5f..%.5f, distance %.1f..%.1f km\n",
+      GetParam(), r.pair.theta_period_tu, r.pair.theta_period_analytic_tu, 100 * deviation, r.pair.theta_amplitude_rad,
+      r.theta_max_abs, r.pair.etilde_min, r.pair.etilde_max, r.pair.distance_min_km, r.pair.distance_max_km);
   ASSERT_EQ(r.status, RunStatus::ok);
   EXPECT_LT(std::abs(deviation), 0.05);  // "a few percent"
-  EXPECT_LT(r.theta_max_abs, 0.1);        // bounded: never more than ~5 etilde
+  EXPECT_LT(r.theta_max_abs, 0.1);       // bounded: never more than ~5 etilde
   EXPECT_GT(r.pair.theta_upward_crossings, 100);
 }
 

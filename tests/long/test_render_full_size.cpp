@@ -13,9 +13,9 @@ namespace {
 void render_and_check(const std::string& scenario, const std::string& extra, int width, int height) {
   TempDir dir;
   const auto out = dir / "v.mp4";
-  const auto r = run_formflight("render '" + std::string(FORMFLIGHT_ASSET_DIR) + "/scenarios/" + scenario + "' --out '" +
-                                out.string() + "' --frames 90 --fps 30 --size " + std::to_string(width) + "x" +
-                                std::to_string(height) + " " + extra + " --quiet");
+  const auto r = run_formflight("render '" + std::string(FORMFLIGHT_ASSET_DIR) + "/scenarios/" + scenario +
+                                "' --out '" + out.string() + "' --frames 90 --fps 30 --size " + std::to_string(width) +
+                                "x" + std::to_string(height) + " " + extra + " --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto video = decode(out);
   EXPECT_EQ(video.pts.size(), 90u);

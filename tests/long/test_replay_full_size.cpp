@@ -33,8 +33,8 @@ std::string first_lines(const std::string& text, std::size_t lines) {
 void full_size(const std::string& name, long long frames, std::size_t size_independent_frames) {
   TempDir dir;
   const auto out = dir / (name + ".mp4");
-  const ProcessResult r = run_formflight("replay '" + replay_asset(name + ".replay").string() + "' --out '" + out.string() +
-                                         "' --hash --quiet");
+  const ProcessResult r = run_formflight("replay '" + replay_asset(name + ".replay").string() + "' --out '" +
+                                         out.string() + "' --hash --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto video = decode(out);
   EXPECT_EQ(static_cast<long long>(video.pts.size()), frames);
@@ -46,9 +46,11 @@ void full_size(const std::string& name, long long frames, std::size_t size_indep
     write_text(hashes(name + "_full.txt"), r.out);
     return;
   }
-  EXPECT_EQ(hash_mismatch(read_text(hashes(name + "_full.txt")), r.out, false), "") << name << ": full-length sim hashes";
+  EXPECT_EQ(hash_mismatch(read_text(hashes(name + "_full.txt")), r.out, false), "")
+      << name << ": full-length sim hashes";
   const std::string fast = read_text(hashes(name + ".txt"));
-  EXPECT_EQ(hash_mismatch(first_lines(fast, size_independent_frames), first_lines(r.out, size_independent_frames), false), "")
+  EXPECT_EQ(
+      hash_mismatch(first_lines(fast, size_independent_frames), first_lines(r.out, size_independent_frames), false), "")
       << name << ": 1280x720 and 320x180 give different simulations";
 }
 
