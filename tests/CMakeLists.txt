@@ -54,3 +54,12 @@ if(FORMFLIGHT_XVFB_RUN AND FORMFLIGHT_XDOTOOL AND Python3_Interpreter_FOUND)
 elseif(FORMFLIGHT_REQUIRE_E2E)
   message(FATAL_ERROR "FORMFLIGHT_REQUIRE_E2E: xvfb-run, xdotool or python3 not found (tools/setup.sh --tests installs them)")
 endif()
+
+# The style check (label "lint"; package clang-format): every C++ file as .clang-format says.
+find_program(FORMFLIGHT_CLANG_FORMAT clang-format)
+if(FORMFLIGHT_CLANG_FORMAT)
+  add_test(NAME format_check COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_format.sh ${FORMFLIGHT_CLANG_FORMAT})
+  set_tests_properties(format_check PROPERTIES LABELS lint TIMEOUT 120)
+elseif(FORMFLIGHT_REQUIRE_E2E)
+  message(FATAL_ERROR "FORMFLIGHT_REQUIRE_E2E: clang-format not found (tools/setup.sh --tests installs it)")
+endif()

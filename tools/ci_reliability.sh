@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # CI, second half (docs/RELIABILITY.md, "CI"): one clang build (./build-sanitize, or $BUILD_DIR) with
 # AddressSanitizer + UndefinedBehaviorSanitizer (and libFuzzer's coverage instrumentation), then
-#   1. the fast test suite on it (every test of the README's test command, sanitized; the
-#      `formflight` processes the tests start are the sanitized binary too), and
+#   1. the fast test suite on it (every test of the README's test command, sanitized, but the lint
+#      checks, which run no project code; the `formflight` processes the tests start are the
+#      sanitized binary too), and
 #   2. a short fuzz run of every fuzz target (FORMFLIGHT_FUZZ_SECONDS each, default 25).
 # Any sanitizer finding aborts its process (-fno-sanitize-recover=all), so it fails the test.
 # Usage: bash tools/ci_reliability.sh   (after tools/setup.sh, from anywhere)
@@ -26,5 +27,5 @@ fi
 # (docs/RELIABILITY.md, "Sanitizers and CI"). Every other ASan and UBSan check is on.
 export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-ctest --test-dir "$dir" -LE 'long|fuzz' --output-on-failure -j1
+ctest --test-dir "$dir" -LE 'long|fuzz|lint' --output-on-failure -j1
 ctest --test-dir "$dir" -L fuzz --output-on-failure -j"$jobs"
