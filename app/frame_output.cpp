@@ -1,5 +1,6 @@
 #include "app/frame_output.hpp"
 
+#include <cctype>
 #include <stdexcept>
 #include <string>
 
@@ -24,6 +25,20 @@ void FrameSinks::write(const std::uint8_t* rgba) {
 
 void FrameSinks::finish() {
   for (auto& sink : sinks_) sink->finish();
+}
+
+bool is_video_path(const std::filesystem::path& out) {
+  std::string extension = out.extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension == ".mp4";
+}
+
+void check_output_path(const std::filesystem::path& out, const std::string& option) {
+  if (is_video_path(out) || !out.has_extension()) return;
+  std::error_code error;
+  if (std::filesystem::is_directory(out, error)) return;
+  throw std::invalid_argument(option + " " + out.string() + ": unknown output type '" + out.extension().string() +
+                              "'; give FILE.mp4 for a video or a folder name without an extension for PNG frames");
 }
 
 }  // namespace ff

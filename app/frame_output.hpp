@@ -4,7 +4,9 @@
 // row 0 is the top of the image, each pixel 4 bytes R, G, B, A, rows packed without padding,
 // width_px * height_px * 4 bytes per frame.
 #include <cstdint>
+#include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "app/atomic_file.hpp"  // IoError
@@ -42,5 +44,12 @@ class FrameSinks final : public FrameSink {
  private:
   std::vector<std::unique_ptr<FrameSink>> sinks_;
 };
+
+// Output paths of render and replay --out: a name ending in ".mp4" (any case) is an MP4 video,
+// a name without an extension (or an existing folder) a PNG folder. Any other extension
+// ("x.avi", "x.png") is refused: it would otherwise become a folder of PNG frames silently.
+bool is_video_path(const std::filesystem::path& out);
+// Throws std::invalid_argument naming `option` and the extension for any other extension.
+void check_output_path(const std::filesystem::path& out, const std::string& option);
 
 }  // namespace ff

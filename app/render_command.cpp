@@ -83,8 +83,6 @@ render::RenderSettings settings_from(const RenderOptions& o) {
   return s;
 }
 
-bool is_video_path(const std::filesystem::path& p) { return p.extension() == ".mp4"; }
-
 // Limits of the options (docs/RELIABILITY.md, "Limits"); each failure names the option.
 // Sides are 2..16384 (parse_frame_size), so a frame's RGBA bytes (at most 2^30) fit in 32 bits.
 // An H.264 frame holds at most 139264 macroblocks of 16x16 pixels (level 6.2, ITU-T H.264
@@ -133,6 +131,7 @@ int render_animation(const RenderOptions& given) {
     } else {
       if (o.scenario_path.empty()) throw std::invalid_argument("a scenario file is required (or --resume DIR)");
       if (o.out.empty()) throw std::invalid_argument("--out FILE.mp4|DIR is required (or --resume DIR)");
+      check_output_path(o.out, "--out");
     }
     if (!(o.checkpoint_every_s >= 0.0)) throw std::invalid_argument("--checkpoint-every must be >= 0 seconds");
   } catch (const std::exception& e) {
@@ -339,11 +338,18 @@ void add_render_command(CLI::App& root, int& exit_code) {
                   "also write the diagnostics at the frame times (timeseries.csv format)");
   cmd->add_option("--size", o->size, "WIDTHxHEIGHT (even sides)")->capture_default_str();
   cmd->add_option("--fps", o->fps, "frames per second")->capture_default_str();
-  cmd->add_option("--frames", o->frames, "number of frames (default: --duration x --fps)")->check(CLI::PositiveNumber);
-  cmd->add_option("--duration", o->duration_s, "video length in seconds")->capture_default_str();
-  cmd->add_option("--time-per-frame", o->time_per_frame_tu,
-                  "simulated time per frame (tu); default: the scenario's duration over the frames");
-  cmd->add_option("--speed", o->speed, "simulated seconds per video second (instead of --time-per-frame)");
+  // --frames and --duration both set the length, --time-per-frame and --speed both the pace:
+  // one of each pair at most.
+  CLI::Option* frames = cmd->add_option("--frames", o->frames, "number of frames (default: --duration x --fps)")
+                            ->check(CLI::PositiveNumber);
+  cmd->add_option("--duration", o->duration_s, "video length in seconds (instead of --frames)")
+      ->capture_default_str()
+      ->excludes(frames);
+  CLI::Option* time_per_frame =
+      cmd->add_option("--time-per-frame", o->time_per_frame_tu,
+                      "simulated time per frame (tu); default: the scenario's duration over the frames");
+  cmd->add_option("--speed", o->speed, "simulated seconds per video second (instead of --time-per-frame)")
+      ->excludes(time_per_frame);
   cmd->add_option("--crf", o->crf, "H.264 quality, 0..51")->capture_default_str();
   cmd->add_option("--preset", o->preset, "x264 preset")->capture_default_str();
   cmd->add_option("--gl", o->gl, "osmesa | egl | automatic")

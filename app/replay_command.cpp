@@ -11,6 +11,7 @@
 #include "app/checkpoint_file.hpp"
 #include "app/checkpoint_signals.hpp"
 #include "app/commands.hpp"
+#include "app/frame_output.hpp"
 #include "app/frame_size.hpp"
 #include "app/replay_checkpoint.hpp"
 #include "app/replay_parser.hpp"
@@ -31,8 +32,6 @@ struct ReplayCommandOptions {
   std::string resume;              // --resume DIR
   double checkpoint_every_s = 10;  // wall seconds between checkpoints (PNG output); 0: every frame
 };
-
-bool is_video_path(const std::string& out) { return std::filesystem::path(out).extension() == ".mp4"; }
 
 int replay(const ReplayCommandOptions& given) {
   ReplayCommandOptions o = given;
@@ -58,6 +57,7 @@ int replay(const ReplayCommandOptions& given) {
     } else {
       if (o.file.empty()) throw std::invalid_argument("a replay file is required (or --resume DIR)");
       if (o.out.empty()) throw std::invalid_argument("--out DIR|FILE.mp4 is required (or --resume DIR)");
+      check_output_path(o.out, "--out");
     }
     if (!(o.checkpoint_every_s >= 0.0)) throw std::invalid_argument("--checkpoint-every must be >= 0 seconds");
   } catch (const CheckpointError& e) {

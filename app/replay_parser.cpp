@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <set>
@@ -37,6 +38,29 @@ const std::vector<std::string>& statement_names() {
   return names;
 }
 
+// A word of the file as shown in a message: bytes outside printable ASCII as \xNN (a file of
+// binary garbage must not send control codes to the terminal), at most kShownBytes of it.
+constexpr std::size_t kShownBytes = 40;
+std::string printable(std::string_view text, std::size_t max_bytes = std::string_view::npos) {
+  std::string out;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    if (k == max_bytes) {
+      out += "... (" + std::to_string(text.size()) + " bytes)";
+      break;
+    }
+    const auto c = static_cast<unsigned char>(text[k]);
+    if (c >= 0x20 && c < 0x7f) {
+      out.push_back(static_cast<char>(c));
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02X", c);
+      out += hex;
+    }
+  }
+  return out;
+}
+std::string shown(std::string_view word) { return printable(word, kShownBytes); }
+
 bool is_header(std::string_view word) {
   return word == "scenario" || word == "size" || word == "fps" || word == "overlay" || word == "time-per-frame" ||
          word == "speed" || word == "frames" || word == "duration";
@@ -44,7 +68,8 @@ bool is_header(std::string_view word) {
 
 class Parser {
  public:
-  explicit Parser(ReplayScript& script) : script_(script) {}
+  explicit Parser(ReplayScript& script)
+      : script_(script), errors_(script.file.string(), SourceErrorList::Order::as_found) {}
 
   void parse(std::string_view text, const std::string& name, const fs::path& base_dir, std::vector<fs::path>& stack) {
     int line_number = 0;
@@ -54,7 +79,13 @@ class Parser {
       std::string_view line = text.substr(start, end - start);
       if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
       ++line_number;
-      statement(tokens(line, name, line_number), name, line_number, base_dir, stack);
+      // A bad line is recorded and the next one read, so that every mistake is reported at once.
+      try {
+        statement(tokens(line, name, line_number), name, line_number, base_dir, stack);
+      } catch (const ReplayError& e) {
+        record(e);
+        if (line.find("scenario") != std::string_view::npos && !script_.header.scenario_at) scenario_failed_ = true;
+      }
       if (end == text.size()) break;
       start = end + 1;
     }
@@ -130,7 +161,7 @@ class Parser {
       p.column += static_cast<int>(last.text.size()) + (last.quoted ? 2 : 0);
       p.fail("missing value: expected " + usage);
     }
-    if (w.size() > count + 1) at(w[count + 1]).fail("unexpected '" + w[count + 1].text + "': expected " + usage);
+    if (w.size() > count + 1) at(w[count + 1]).fail("unexpected '" + shown(w[count + 1].text) + "': expected " + usage);
   }
 
   std::string word(const Token& t) const {
@@ -192,7 +223,7 @@ class Parser {
   ReplayParameter parameter(const Token& t) const {
     const std::string name = word(t);
     const auto p = find_replay_parameter(name);
-    if (!p) at(t).fail("unknown parameter '" + name + "'; valid names: " + join(replay_parameter_names()));
+    if (!p) at(t).fail("unknown parameter '" + shown(name) + "'; valid names: " + join(replay_parameter_names()));
     return *p;
   }
 
@@ -204,14 +235,14 @@ class Parser {
     if (is_numeric(p.kind)) {
       std::string why;
       const auto x = parse_replay_number(p.kind, text, why);
-      if (!x) at(w[2]).fail(s.name + ": " + why + ", got '" + text + "'");
+      if (!x) at(w[2]).fail(s.name + ": " + why + ", got '" + shown(text) + "'");
       s.number = *x;
       s.value = shortest_number(*x);
       return;
     }
     const auto& words = replay_parameter_words(p.kind);
     if (std::find(words.begin(), words.end(), text) == words.end())
-      at(w[2]).fail(s.name + ": expected one of " + join(words) + ", got '" + text + "'");
+      at(w[2]).fail(s.name + ": expected one of " + join(words) + ", got '" + shown(text) + "'");
     s.value = text;
   }
 
@@ -263,7 +294,7 @@ class Parser {
       expect_words(w, 1, "text \"CHARACTERS\"");
       return render::InputEvent::typed(string_of(w[1]));
     }
-    at(w[0]).fail("unknown event '" + w[0].text + "'; valid: mouse, wheel, key, text");
+    at(w[0]).fail("unknown event '" + shown(w[0].text) + "'; valid: mouse, wheel, key, text");
   }
 
   // One input statement on its own (live mode's input lines): the tokens of `line`, no includes.
@@ -301,7 +332,7 @@ class Parser {
       char x = 0, rest = 0;
       const std::string text = word(w[1]);
       if (std::sscanf(text.c_str(), "%d%c%d%c", &width, &x, &height, &rest) != 3 || x != 'x')
-        at(w[1]).fail("expected WIDTHxHEIGHT such as 640x360, got '" + text + "'");
+        at(w[1]).fail("expected WIDTHxHEIGHT such as 640x360, got '" + shown(text) + "'");
       if (width < 2 || height < 2 || width > 16384 || height > 16384 || width % 2 || height % 2)
         at(w[1]).fail("the size needs even sides from 2 to 16384, got " + text);
       h.width_px = width;
@@ -314,7 +345,7 @@ class Parser {
     } else if (head == "overlay") {
       expect_words(w, 1, "overlay on|off");
       const std::string v = word(w[1]);
-      if (v != "on" && v != "off") at(w[1]).fail("expected on or off, got '" + v + "'");
+      if (v != "on" && v != "off") at(w[1]).fail("expected on or off, got '" + shown(v) + "'");
       h.overlay = v == "on";
     } else if (head == "time-per-frame") {
       expect_words(w, 1, "time-per-frame TIME (e.g. 20tu)");
@@ -375,9 +406,9 @@ class Parser {
       if (!is_numeric(p.kind)) at(w[1]).fail("only numeric parameters can be ramped, and " + s.name + " takes a word");
       std::string why;
       const auto from = parse_replay_number(p.kind, word(w[2]), why);
-      if (!from) at(w[2]).fail(s.name + ": " + why + ", got '" + w[2].text + "'");
+      if (!from) at(w[2]).fail(s.name + ": " + why + ", got '" + shown(w[2].text) + "'");
       const auto to = parse_replay_number(p.kind, word(w[3]), why);
-      if (!to) at(w[3]).fail(s.name + ": " + why + ", got '" + w[3].text + "'");
+      if (!to) at(w[3]).fail(s.name + ": " + why + ", got '" + shown(w[3].text) + "'");
       s.number = *from;
       s.number_end = *to;
       over_frames(w, 4, s, usage);
@@ -423,15 +454,17 @@ class Parser {
       over_frames(w, 4, s, usage);
       script_.statements.push_back(std::move(s));
     } else {
-      at(w[0]).fail("unknown statement '" + w[0].text + "'; valid statements: " + join(statement_names()));
+      at(w[0]).fail("unknown statement '" + shown(w[0].text) + "'; valid statements: " + join(statement_names()));
     }
   }
 
  public:
+  // Throws every error found (ReplayError, in file order, at most 20).
   void finish() {
     ReplayHeader& h = script_.header;
-    if (!h.scenario_at)
-      throw ReplayError(script_.file.string(), 0, 0, "the header names no scenario (scenario \"FILE.toml\")");
+    if (!h.scenario_at && !scenario_failed_)
+      record(ReplayError(script_.file.string(), 0, 0, "the header names no scenario (scenario \"FILE.toml\")"));
+    errors_.throw_if_any<ReplayError>();
     if (speed_ && !h.time_per_frame_tu) h.time_per_frame_tu = *speed_ / h.fps / units::time_unit_s;
     if (duration_s_) h.frames = std::max<long long>(1, std::llround(*duration_s_ * h.fps));
   }
@@ -444,6 +477,14 @@ class Parser {
   std::optional<long long> last_frame_;
   std::optional<double> last_t_tu_, speed_, duration_s_;
   std::set<std::string> snapshot_names_;
+  SourceErrorList errors_;
+  bool scenario_failed_ = false;  // a bad scenario line: "names no scenario" would repeat it
+
+  void record(const SourceError& e) {
+    std::vector<LocatedError> escaped = e.errors();
+    for (LocatedError& x : escaped) x.message = printable(x.message);
+    errors_.add(SourceError(std::move(escaped), 0));
+  }
 };
 
 }  // namespace

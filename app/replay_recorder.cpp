@@ -85,7 +85,11 @@ std::string ReplayRecorder::text(const std::filesystem::path& recording_folder) 
   out += "size " + std::to_string(header_.width_px) + "x" + std::to_string(header_.height_px) + "\n";
   out += "fps " + std::to_string(header_.fps) + "\n";
   out += std::string("overlay ") + (header_.overlay ? "on" : "off") + "\n";
-  out += "time-per-frame " + shortest_number(header_.time_per_frame_tu) + "tu\n";
+  if (header_.speed) {
+    out += "speed " + shortest_number(*header_.speed) + "\n";
+  } else {
+    out += "time-per-frame " + shortest_number(header_.time_per_frame_tu) + "tu\n";
+  }
   out += "frames " + std::to_string(header_.frames) + "\n";
   for (const auto& [q, f] : frames_) {
     out += "@frame " + std::to_string(q) + "\n";

@@ -123,7 +123,9 @@ ReplayTimeline resolve_replay(ReplayScript script, const std::filesystem::path& 
   ReplayHeader& h = script.header;
   try {
     tl.scenario = load_scenario(h.scenario, asset_dir);
-  } catch (const ScenarioError&) {
+  } catch (const ScenarioError& e) {
+    // A scenario file that cannot be opened is a mistake of the replay line that names it.
+    if (e.line() == 0) h.scenario_at->fail(e.what());
     throw;
   } catch (const std::exception& e) {
     h.scenario_at->fail(e.what());
@@ -230,6 +232,11 @@ ReplayTimeline resolve_replay(ReplayScript script, const std::filesystem::path& 
   tl.clock = clock;
   tl.frame_times_tu = clock.times();
   tl.time_scale = clock.scales();
+  // --frames previews the first frames; more than the replay has is a mistake, not a longer replay.
+  if (frames_override && *frames_override > tl.frames) {
+    throw std::invalid_argument("--frames " + std::to_string(*frames_override) + " exceeds the replay's " +
+                                std::to_string(tl.frames) + " frames (--frames renders only the first N)");
+  }
   if (frames_override && *frames_override < tl.frames) {
     // A preview of the first frames: the whole timeline was checked, what lies beyond is dropped.
     tl.frames = *frames_override;

@@ -1,5 +1,7 @@
 #include "app/scenario.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -18,33 +20,65 @@ Scenario parse_scenario(std::string_view text, const std::string& source_name, c
   } catch (const toml::parse_error& e) {
     source.fail(position_of(e.source().begin), std::string(e.description()));
   }
-  const TableReader top(source, root, "", Position{},
-                        {"title", "model", "thrust", "formation", "satellite", "integrator", "run"});
+  // Each table is read on its own, so that the mistakes of every table are reported together;
+  // a table that cannot be read keeps its defaults for the tables read after it.
   Scenario s;
-  const auto title = top.string("title");
-  if (!title) top.fail_header("missing required key 'title' (a one-line description of the scenario)");
-  if (title->empty()) top.fail("title", "must not be empty");
-  s.title = *title;
-
-  s.formation = read_formation(source, top.table("formation"));
-  if (const toml::node* satellites = top.find("satellite")) {
-    s.overrides = read_satellites(source, source.array(*satellites, "satellite ([[satellite]] tables)"), s.formation);
+  try {
+    const TableReader top(source, root, "", Position{},
+                          {"title", "model", "thrust", "formation", "satellite", "integrator", "run"});
+    source.attempt([&] {
+      const auto title = top.string("title");
+      if (!title) top.fail_header("missing required key 'title' (a one-line description of the scenario)");
+      if (title->empty()) top.fail("title", "must not be empty");
+      s.title = *title;
+    });
+    source.attempt([&] { s.formation = read_formation(source, top.table("formation")); });
+    source.attempt([&] {
+      if (const toml::node* satellites = top.find("satellite")) {
+        s.overrides =
+            read_satellites(source, source.array(*satellites, "satellite ([[satellite]] tables)"), s.formation);
+      }
+    });
+    const bool model_read =
+        source.attempt([&] { s.gravity = read_model(source, top.table("model"), base_dir, asset_dir, s.field_name); });
+    source.attempt([&] { s.thrust = read_thrust(source, top.table("thrust"), s.formation.satellites); });
+    source.attempt([&] { s.integrator = read_integrator(source, top.table("integrator")); });
+    const bool run_read = source.attempt([&] { s.run = read_run(source, top.table("run")); });
+    if (model_read && run_read) {
+      source.attempt([&] { check_run_within_ephemerides(source, top.table("run"), s.gravity, s.run); });
+    }
+  } catch (const Source::FollowOnError&) {
+    // Only ever thrown after an error was recorded.
   }
-  s.gravity = read_model(source, top.table("model"), base_dir, asset_dir, s.field_name);
-  s.thrust = read_thrust(source, top.table("thrust"), s.formation.satellites);
-  s.integrator = read_integrator(source, top.table("integrator"));
-  s.run = read_run(source, top.table("run"));
+  source.throw_if_errors();
   return s;
 }
 
-Scenario load_scenario(const std::filesystem::path& file, const std::filesystem::path& asset_dir) {
+namespace {
+
+// Why `file` cannot be opened for reading, or "" when it can be.
+std::string why_not_readable(const std::filesystem::path& file, std::ifstream& in) {
   std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(file, error);
+  if (!std::filesystem::exists(status)) return "no such file";
+  if (std::filesystem::is_directory(status)) return "it is a directory";
+  if (!std::filesystem::is_regular_file(status)) return "not a regular file";
+  errno = 0;
+  in.open(file, std::ios::binary);
+  if (in.is_open()) return {};
+  return errno == EACCES ? "permission denied" : errno != 0 ? std::strerror(errno) : "cannot be opened";
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::filesystem::path& file, const std::filesystem::path& asset_dir) {
   std::ifstream in;
-  if (std::filesystem::is_regular_file(file, error)) in.open(file, std::ios::binary);
-  if (!in.is_open()) throw ScenarioError(file.string(), 1, 1, "cannot open the scenario file");
+  // A problem of the file as a whole belongs to no line (ScenarioError with line 0).
+  if (const std::string why = why_not_readable(file, in); !why.empty())
+    throw ScenarioError(file.string(), 0, 0, "cannot open the scenario file: " + why);
   std::ostringstream text;
   text << in.rdbuf();
-  if (in.bad()) throw ScenarioError(file.string(), 1, 1, "cannot read the scenario file");
+  if (in.bad()) throw ScenarioError(file.string(), 0, 0, "cannot read the scenario file");
   const std::filesystem::path base_dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
   Scenario s = parse_scenario(text.str(), file.string(), base_dir, asset_dir);
   s.path = file;

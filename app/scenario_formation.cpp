@@ -23,11 +23,26 @@ std::string km(double x_km) {
 }
 
 const std::string kSurface = " (R_E = 6378.137 km)";
+// The largest semi-major axis accepted: the Moon's mean distance. Beyond it the Moon's pull is
+// no longer a perturbation of the Earth's (the Earth's Hill sphere ends at ~1.5e6 km), so an
+// orbit there is outside every model of this program; a value that large is most often metres
+// typed as kilometres.
+constexpr double kLargestSemiMajorAxisKm = 384400.0;
 
 // e in [0, 1) and i in [0, 180] deg, at the keys' values.
-void check_e_and_i(const TableReader& t, double e, double i_deg) {
+void check_e(const TableReader& t, double e) {
   if (!(e >= 0.0 && e < 1.0)) t.fail("e", "eccentricity must be in [0, 1), got " + to_text(e));
+}
+void check_i(const TableReader& t, double i_deg) {
   if (!(i_deg >= 0.0 && i_deg <= 180.0)) t.fail("i_deg", "inclination must be in [0, 180] deg, got " + to_text(i_deg));
+}
+
+// a at most kLargestSemiMajorAxisKm, blamed on `key`.
+void check_below_the_moon(const TableReader& t, std::string_view key, double a_km) {
+  if (!(a_km <= kLargestSemiMajorAxisKm)) {
+    t.fail(key, "semi-major axis " + km(a_km) + " is beyond the Moon's distance " + km(kLargestSemiMajorAxisKm) +
+                    ", outside the Earth-dominated region that the force models describe (metres typed as km?)");
+  }
 }
 
 // a above the surface (blamed on a_key) and the perigee a (1 - e) above it (blamed on e if it
@@ -36,6 +51,7 @@ void check_orbit_above_surface(const TableReader& t, std::string_view a_key, dou
   if (!(a_km > units::earth_radius_km)) {
     t.fail(a_key, "semi-major axis " + km(a_km) + " is not above the Earth's surface" + kSurface);
   }
+  check_below_the_moon(t, a_key, a_km);
   const double perigee_km = a_km * (1.0 - e);
   if (!(perigee_km > units::earth_radius_km)) {
     t.fail(t.has("e") ? "e" : a_key,
@@ -58,15 +74,25 @@ FormationRecipe read_formation(const Source& source, const toml::table* table) {
   r.argp_deg = t.number("argp_deg").value_or(r.argp_deg);
   r.mean_anomaly_deg = t.number("mean_anomaly_deg").value_or(r.mean_anomaly_deg);
 
-  check_e_and_i(t, r.e, r.i_deg);
-  check_orbit_above_surface(t, "a_km", r.a_km, r.e);
-  // The other satellites differ only in a: a negative delta_a may take one of them down.
-  for (int k = 2; k <= r.satellites; ++k) {
-    const double a_k_km = r.a_km + (k - 1) * r.delta_a_km;
-    if (!(a_k_km * (1.0 - r.e) > units::earth_radius_km)) {
-      t.fail("delta_a_km", "satellite " + std::to_string(k) + " gets a = " + km(a_k_km) + " and perigee " +
-                               km(a_k_km * (1.0 - r.e)) + ", below the Earth's surface" + kSurface);
-    }
+  // Independent checks, each reported on its own; the satellites' orbits only when a and e are valid.
+  const bool e_valid = source.attempt([&] { check_e(t, r.e); });
+  source.attempt([&] { check_i(t, r.i_deg); });
+  if (e_valid && source.attempt([&] { check_orbit_above_surface(t, "a_km", r.a_km, r.e); })) {
+    // The other satellites differ only in a: a negative delta_a may take one of them down, a
+    // large one beyond the Moon.
+    source.attempt([&] {
+      for (int k = 2; k <= r.satellites; ++k) {
+        const double a_k_km = r.a_km + (k - 1) * r.delta_a_km;
+        if (!(a_k_km * (1.0 - r.e) > units::earth_radius_km)) {
+          t.fail("delta_a_km", "satellite " + std::to_string(k) + " gets a = " + km(a_k_km) + " and perigee " +
+                                   km(a_k_km * (1.0 - r.e)) + ", below the Earth's surface" + kSurface);
+        }
+        if (!(a_k_km <= kLargestSemiMajorAxisKm)) {
+          t.fail("delta_a_km", "satellite " + std::to_string(k) + " gets a = " + km(a_k_km) +
+                                   ", beyond the Moon's distance " + km(kLargestSemiMajorAxisKm));
+        }
+      }
+    });
   }
   return r;
 }
@@ -86,8 +112,9 @@ KeplerElements read_override_elements(const TableReader& t, const FormationRecip
   if (auto x = t.number("raan_deg")) el.raan_rad = *x * units::deg;
   if (auto x = t.number("argp_deg")) el.argp_rad = *x * units::deg;
   if (auto x = t.number("mean_anomaly_deg")) el.mean_anomaly_rad = *x * units::deg;
-  check_e_and_i(t, el.e, i_deg);
-  check_orbit_above_surface(t, "a_km", a_km, el.e);
+  const bool e_valid = t.source().attempt([&] { check_e(t, el.e); });
+  t.source().attempt([&] { check_i(t, i_deg); });
+  if (e_valid) check_orbit_above_surface(t, "a_km", a_km, el.e);
   return el;
 }
 
@@ -105,6 +132,7 @@ CartesianState read_override_state(const TableReader& t) {
   const double inverse_a = 2.0 / s.r.norm() - s.v.squaredNorm();
   if (!(inverse_a > 0.0)) t.fail("v_kmps", "the state is not a bound orbit (speed at or above escape speed)");
   const double a = 1.0 / inverse_a;
+  check_below_the_moon(t, "v_kmps", units::re_to_km(a));
   const double e = std::sqrt(std::max(0.0, 1.0 - s.r.cross(s.v).squaredNorm() / a));
   const double perigee_km = units::re_to_km(a * (1.0 - e));
   if (!(perigee_km > units::earth_radius_km)) {
@@ -123,34 +151,35 @@ std::vector<SatelliteOverride> read_satellites(const Source& source, const toml:
   valid_keys.insert(valid_keys.end(), kElementKeys.begin(), kElementKeys.end());
   valid_keys.insert(valid_keys.end(), kStateKeys.begin(), kStateKeys.end());
 
-  for (const toml::node& node : satellites) {
-    const toml::table& table = source.table(node, "satellite (a [[satellite]] table)");
-    const TableReader t(source, table, "satellite", position_of(table), valid_keys);
-    const auto index = t.integer("index");
-    if (!index) t.fail_header("missing satellite.index (the 1-based number of the satellite it replaces)");
-    if (*index < 1 || *index > recipe.satellites) {
-      t.fail("index", "must be in [1, " + std::to_string(recipe.satellites) + "] (formation.satellites), got " +
-                          std::to_string(*index));
-    }
-    if (seen[static_cast<std::size_t>(*index)])
-      t.fail("index", "satellite " + std::to_string(*index) + " is given twice");
-    seen[static_cast<std::size_t>(*index)] = true;
+  for (const toml::node& node : satellites)
+    source.attempt([&] {
+      const toml::table& table = source.table(node, "satellite (a [[satellite]] table)");
+      const TableReader t(source, table, "satellite", position_of(table), valid_keys);
+      const auto index = t.integer("index");
+      if (!index) t.fail_header("missing satellite.index (the 1-based number of the satellite it replaces)");
+      if (*index < 1 || *index > recipe.satellites) {
+        t.fail("index", "must be in [1, " + std::to_string(recipe.satellites) + "] (formation.satellites), got " +
+                            std::to_string(*index));
+      }
+      if (seen[static_cast<std::size_t>(*index)])
+        t.fail("index", "satellite " + std::to_string(*index) + " is given twice");
+      seen[static_cast<std::size_t>(*index)] = true;
 
-    for (std::string_view element : kElementKeys) {
-      for (std::string_view state : kStateKeys) t.exclusive(element, state);
-    }
-    SatelliteOverride o;
-    o.index = static_cast<int>(*index);
-    if (t.has("r_km") || t.has("v_kmps")) {
-      o.state = read_override_state(t);
-    } else {
-      bool any_element = false;
-      for (std::string_view key : kElementKeys) any_element = any_element || t.has(key);
-      if (!any_element) t.fail_header("gives neither orbital elements nor r_km and v_kmps");
-      o.elements = read_override_elements(t, recipe, o.index);
-    }
-    overrides.push_back(o);
-  }
+      for (std::string_view element : kElementKeys) {
+        for (std::string_view state : kStateKeys) t.exclusive(element, state);
+      }
+      SatelliteOverride o;
+      o.index = static_cast<int>(*index);
+      if (t.has("r_km") || t.has("v_kmps")) {
+        o.state = read_override_state(t);
+      } else {
+        bool any_element = false;
+        for (std::string_view key : kElementKeys) any_element = any_element || t.has(key);
+        if (!any_element) t.fail_header("gives neither orbital elements nor r_km and v_kmps");
+        o.elements = read_override_elements(t, recipe, o.index);
+      }
+      overrides.push_back(o);
+    });
   return overrides;
 }
 

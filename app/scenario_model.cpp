@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/scenario_sections.hpp"
+#include "sim/ephemeris.hpp"
 #include "sim/epoch.hpp"
 #include "sim/gravity_field.hpp"
 
@@ -15,9 +16,6 @@ namespace {
 const char* const kDefaultField = "egm96_to36";
 // Caps that keep the integers in range; real fields go to degree 2190 (EGM2008) and beyond.
 constexpr int kMaxDegree = 100000;
-// ERFA's eraEpv00 (the Sun's position) is documented as valid from 1900 to 2100.
-constexpr int kFirstYear = 1900;
-constexpr int kLastYear = 2100;
 
 // TT epochs go through sim/epoch (ERFA eraDtf2d); its message names the bad field.
 Epoch epoch_from_text(const TableReader& t, const std::string& text) {
@@ -27,10 +25,9 @@ Epoch epoch_from_text(const TableReader& t, const std::string& text) {
   } catch (const std::invalid_argument& e) {
     t.fail("epoch", e.what());
   }
-  const int year = std::stoi(text.substr(0, 4));  // parse_epoch accepted YYYY-...
-  if (year < kFirstYear || year > kLastYear) {
-    t.fail("epoch", "year " + text.substr(0, 4) + " is outside " + std::to_string(kFirstYear) + ".." +
-                        std::to_string(kLastYear) + " (the validity of the Sun and Moon ephemerides)");
+  if (!within_ephemeris_range(epoch)) {
+    t.fail("epoch", "year " + text.substr(0, 4) + " is outside " + std::to_string(kEphemerisFirstYear) + ".." +
+                        std::to_string(kEphemerisLastYear) + " (the validity of the Sun and Moon ephemerides)");
   }
   return epoch;
 }
@@ -119,27 +116,31 @@ GravityConfig read_model(const Source& source, const toml::table* table, const s
   const TableReader t(source, table_or_empty(table), "model", header_of(table),
                       {"gravity", "field", "degree", "order", "earth_rotation", "third_bodies", "epoch"});
   GravityConfig g;
-  if (const auto kind = t.string("gravity")) {
-    if (*kind == "point") {
-      g.kind = GravityKind::point;
-    } else if (*kind == "j2") {
-      g.kind = GravityKind::j2;
-    } else if (*kind == "harmonics") {
-      g.kind = GravityKind::harmonics;
-    } else {
-      t.fail("gravity", "unknown gravity model \"" + *kind + "\"; valid: \"point\", \"j2\", \"harmonics\"");
+  const bool kind_read = source.attempt([&] {
+    if (const auto kind = t.string("gravity")) {
+      if (*kind == "point") {
+        g.kind = GravityKind::point;
+      } else if (*kind == "j2") {
+        g.kind = GravityKind::j2;
+      } else if (*kind == "harmonics") {
+        g.kind = GravityKind::harmonics;
+      } else {
+        t.fail("gravity", "unknown gravity model \"" + *kind + "\"; valid: \"point\", \"j2\", \"harmonics\"");
+      }
     }
-  }
+  });
   field_name.clear();
-  if (g.kind == GravityKind::harmonics) {
-    read_harmonics(t, base_dir, asset_dir, g, field_name);
-  } else {
+  if (kind_read && g.kind == GravityKind::harmonics) {
+    source.attempt([&] { read_harmonics(t, base_dir, asset_dir, g, field_name); });
+  } else if (kind_read) {
     for (std::string_view key : {"field", "degree", "order"}) {
-      if (t.has(key)) t.fail(key, "is used only with gravity = \"harmonics\"");
+      source.attempt([&] {
+        if (t.has(key)) t.fail(key, "is used only with gravity = \"harmonics\"");
+      });
     }
   }
   g.earth_rotation = t.boolean("earth_rotation").value_or(g.earth_rotation);
-  read_third_bodies(t, g);
+  source.attempt([&] { read_third_bodies(t, g); });
   g.epoch = read_epoch(t);
   return g;
 }

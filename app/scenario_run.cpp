@@ -2,6 +2,8 @@
 #include <algorithm>
 
 #include "app/scenario_sections.hpp"
+#include "sim/ephemeris.hpp"
+#include "sim/epoch.hpp"
 #include "sim/integrator.hpp"
 #include "sim/units.hpp"
 
@@ -15,6 +17,13 @@ constexpr double kLoosestTolerance = 1e-3;
 // timeseries.csv of some 20 GB for two satellites (more would fill a disk, not answer a question).
 constexpr double kLongestDurationTu = 1e7;
 constexpr double kMostSamples = 1e8;
+// A run shorter than the integrators' smallest step cannot take a single step: it would end
+// as a step collapse, which reads as a physical event, while it is a typing mistake.
+const double kShortestDurationTu = IntegratorOptions{}.min_step_tu;
+
+std::string_view duration_key_of(const TableReader& t) {
+  return t.has("duration_days") ? "duration_days" : "duration_tu";
+}
 }  // namespace
 
 const toml::table& table_or_empty(const toml::table* table) {
@@ -28,16 +37,20 @@ IntegratorConfig read_integrator(const Source& source, const toml::table* table)
   const TableReader t(source, table_or_empty(table), "integrator", header_of(table), {"method", "tolerance"});
   IntegratorConfig c;
   const std::vector<std::string> names = integrator_names();
-  c.method = t.string("method").value_or("");  // empty: default_integrator(satellites)
-  if (!c.method.empty() && std::find(names.begin(), names.end(), c.method) == names.end()) {
-    std::string valid;
-    for (const std::string& name : names) valid += (valid.empty() ? "\"" : ", \"") + name + "\"";
-    t.fail("method", "unknown integrator \"" + c.method + "\"; valid: " + valid);
-  }
-  c.tolerance = t.number("tolerance").value_or(c.tolerance);
-  if (!(c.tolerance > 0.0 && c.tolerance <= kLoosestTolerance)) {
-    t.fail("tolerance", "must be in (0, 1e-3], got " + to_text(c.tolerance));
-  }
+  source.attempt([&] {
+    c.method = t.string("method").value_or("");  // empty: default_integrator(satellites)
+    if (!c.method.empty() && std::find(names.begin(), names.end(), c.method) == names.end()) {
+      std::string valid;
+      for (const std::string& name : names) valid += (valid.empty() ? "\"" : ", \"") + name + "\"";
+      t.fail("method", "unknown integrator \"" + c.method + "\"; valid: " + valid);
+    }
+  });
+  source.attempt([&] {
+    c.tolerance = t.number("tolerance").value_or(c.tolerance);
+    if (!(c.tolerance > 0.0 && c.tolerance <= kLoosestTolerance)) {
+      t.fail("tolerance", "must be in (0, 1e-3], got " + to_text(c.tolerance));
+    }
+  });
   return c;
 }
 
@@ -57,9 +70,18 @@ RunConfig read_run(const Source& source, const toml::table* table) {
   } else {
     t.fail_header("missing required key run.duration_tu (or run.duration_days)");
   }
-  if (!(c.duration_tu > 0.0)) t.fail(duration_key, "must be positive, got " + to_text(*t.number(duration_key)));
-  if (!(c.duration_tu <= kLongestDurationTu))
-    t.fail(duration_key, "at most 1e7 tu (about 255 years), got " + to_text(*t.number(duration_key)));
+  // Messages give the value in the unit it was written in, and the limit in both units.
+  const bool in_days = duration_key == "duration_days";
+  const std::string written = to_text(*t.number(duration_key)) + (in_days ? " days" : " tu");
+  if (!(c.duration_tu > 0.0)) t.fail(duration_key, "must be positive, got " + written);
+  if (!(c.duration_tu <= kLongestDurationTu)) {
+    t.fail(duration_key, "at most 1e7 tu (" + to_text(units::tu_to_days(kLongestDurationTu)) +
+                             " days, about 255 years), got " + written);
+  }
+  if (!(c.duration_tu >= kShortestDurationTu)) {
+    t.fail(duration_key, written + " is shorter than the integrators' smallest step " + to_text(kShortestDurationTu) +
+                             " tu, so no step fits in the run");
+  }
   // A run shorter than the default interval is sampled once, at its end.
   c.sample_tu = t.number("sample_tu").value_or(std::min(c.sample_tu, c.duration_tu));
   if (!(c.sample_tu > 0.0)) t.fail("sample_tu", "must be positive, got " + to_text(c.sample_tu));
@@ -71,6 +93,17 @@ RunConfig read_run(const Source& source, const toml::table* table) {
                             " samples; at most 1e8 (take a larger sample_tu)");
   }
   return c;
+}
+
+void check_run_within_ephemerides(const Source& source, const toml::table* run_table, const GravityConfig& gravity,
+                                  const RunConfig& run) {
+  if (!gravity.sun && !gravity.moon) return;
+  const Epoch end = epoch_plus_tu(gravity.epoch, run.duration_tu);
+  if (within_ephemeris_range(end)) return;
+  const TableReader t(source, table_or_empty(run_table), "run", header_of(run_table),
+                      {"duration_tu", "duration_days", "sample_tu"});
+  t.fail(duration_key_of(t), "the run ends at " + format_epoch(end, 0) + ", outside " + ephemeris_range_text() +
+                                 ", the range of the Sun and Moon ephemerides (model.third_bodies)");
 }
 
 }  // namespace ff::scenario_toml

@@ -39,6 +39,10 @@ ThrustConfig read_thrust(const Source& source, const toml::table* table, int sat
 // [integrator] and [run].
 IntegratorConfig read_integrator(const Source& source, const toml::table* table);
 RunConfig read_run(const Source& source, const toml::table* table);
+// With the Sun or the Moon on, the run's end must lie within the ephemerides' range
+// (sim/ephemeris.hpp); reported at the duration key of [run].
+void check_run_within_ephemerides(const Source& source, const toml::table* run_table, const GravityConfig& gravity,
+                                  const RunConfig& run);
 
 // The table to read: `table` itself, or an empty table (with its header at 1:1) when absent.
 const toml::table& table_or_empty(const toml::table* table);

@@ -99,38 +99,47 @@ ThrustConfig read_thrust(const Source& source, const toml::table* table, int sat
   const TableReader t(
       source, table_or_empty(table), "thrust", header_of(table),
       {"epsilon", "epsilon_mps2", "power", "terms", "thrusters", "coupling", "direction_noise", "seed"});
-  t.exclusive("epsilon", "epsilon_mps2");
-  for (std::string_view key : {"epsilon", "epsilon_mps2", "power"}) t.exclusive(key, "terms");
+  // Independent checks, each reported on its own.
+  bool law_read = source.attempt([&] { t.exclusive("epsilon", "epsilon_mps2"); });
+  for (std::string_view key : {"epsilon", "epsilon_mps2", "power"}) {
+    law_read = source.attempt([&] { t.exclusive(key, "terms"); }) && law_read;
+  }
 
   ThrustConfig c;
-  c.terms = t.has("terms") ? read_terms(t) : read_power_law(t);
-  c.has_thruster = read_thrusters(t, satellites);
-  if (const auto coupling = t.string("coupling")) {
-    if (*coupling == "mean_direction") {
-      c.coupling = ThrustCoupling::mean_direction;
-    } else if (*coupling == "pairwise") {
-      c.coupling = ThrustCoupling::pairwise;
-    } else {
-      t.fail("coupling", "unknown coupling \"" + *coupling + "\"; valid: \"mean_direction\", \"pairwise\"");
+  if (law_read) law_read = source.attempt([&] { c.terms = t.has("terms") ? read_terms(t) : read_power_law(t); });
+  source.attempt([&] { c.has_thruster = read_thrusters(t, satellites); });
+  source.attempt([&] {
+    if (const auto coupling = t.string("coupling")) {
+      if (*coupling == "mean_direction") {
+        c.coupling = ThrustCoupling::mean_direction;
+      } else if (*coupling == "pairwise") {
+        c.coupling = ThrustCoupling::pairwise;
+      } else {
+        t.fail("coupling", "unknown coupling \"" + *coupling + "\"; valid: \"mean_direction\", \"pairwise\"");
+      }
     }
-  }
-  // mean_direction is defined for the constant law only (sim/thrust.hpp): other laws default to
-  // pairwise, and asking for mean_direction with them is an error at the coupling key.
-  const bool constant_law = c.terms.empty() || (c.terms.size() == 1 && c.terms[0].power == 1.0);
-  if (!constant_law && c.coupling == ThrustCoupling::mean_direction) {
-    if (t.has("coupling"))
-      t.fail("coupling",
-             "mean_direction is defined for the constant law only (one term with power 1); use \"pairwise\"");
-    c.coupling = ThrustCoupling::pairwise;
-  }
-  c.direction_noise = t.number("direction_noise").value_or(c.direction_noise);
-  if (!(c.direction_noise >= 0.0 && c.direction_noise < 1.0)) {
-    t.fail("direction_noise", "must be a fraction in [0, 1), got " + to_text(c.direction_noise));
-  }
-  if (const auto seed = t.integer("seed")) {
-    if (*seed < 0) t.fail("seed", "must be a non-negative integer, got " + std::to_string(*seed));
-    c.seed = static_cast<std::uint64_t>(*seed);
-  }
+    // mean_direction is defined for the constant law only (sim/thrust.hpp): other laws default to
+    // pairwise, and asking for mean_direction with them is an error at the coupling key.
+    const bool constant_law = c.terms.empty() || (c.terms.size() == 1 && c.terms[0].power == 1.0);
+    if (law_read && !constant_law && c.coupling == ThrustCoupling::mean_direction) {
+      if (t.has("coupling"))
+        t.fail("coupling",
+               "mean_direction is defined for the constant law only (one term with power 1); use \"pairwise\"");
+      c.coupling = ThrustCoupling::pairwise;
+    }
+  });
+  source.attempt([&] {
+    c.direction_noise = t.number("direction_noise").value_or(c.direction_noise);
+    if (!(c.direction_noise >= 0.0 && c.direction_noise < 1.0)) {
+      t.fail("direction_noise", "must be a fraction in [0, 1), got " + to_text(c.direction_noise));
+    }
+  });
+  source.attempt([&] {
+    if (const auto seed = t.integer("seed")) {
+      if (*seed < 0) t.fail("seed", "must be a non-negative integer, got " + std::to_string(*seed));
+      c.seed = static_cast<std::uint64_t>(*seed);
+    }
+  });
   return c;
 }
 

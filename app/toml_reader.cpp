@@ -66,6 +66,8 @@ Position later_of(Position a, Position b) { return before(a, b) ? b : a; }
 
 // ---- Source ----
 
+void Source::throw_if_errors() const { errors_.throw_if_any<ScenarioError>(); }
+
 void Source::fail(Position at, const std::string& message) const {
   throw ScenarioError(name_, at.line, at.column, message);
 }
@@ -146,16 +148,10 @@ TableReader::TableReader(const Source& source, const toml::table& table, std::st
 }
 
 void TableReader::reject_unknown_keys() const {
-  // toml::table iterates in key order; report the unknown key that comes first in the file.
-  const toml::key* first_unknown = nullptr;
+  // Every unknown key is recorded (the list is sorted into file order when reported).
   for (auto&& [key, value] : table_) {
     if (std::find(valid_keys_.begin(), valid_keys_.end(), key.str()) != valid_keys_.end()) continue;
-    if (first_unknown == nullptr || before(position_of(key), position_of(*first_unknown))) {
-      first_unknown = &key;
-    }
-  }
-  if (first_unknown != nullptr) {
-    const std::string_view k = first_unknown->str();
+    const std::string_view k = key.str();
     std::string message =
         "unknown key '" + std::string(k) + "' " + (name_.empty() ? "at the top level" : "in [" + name_ + "]");
     const std::string_view suggestion = closest_key(k, valid_keys_);
@@ -166,7 +162,10 @@ void TableReader::reject_unknown_keys() const {
       for (std::size_t j = 0; j < valid_keys_.size(); ++j)
         message += (j == 0 ? " " : ", ") + std::string(valid_keys_[j]);
     }
-    source_.fail(position_of(*first_unknown), message);
+    const Position at = position_of(key);
+    source_.record(ScenarioError(source_.name(), at.line, at.column, message));
+    // A misspelt key is most likely the one a "missing key" check would ask for.
+    reported_keys_.emplace_back(k);
   }
 }
 
@@ -181,51 +180,58 @@ std::string TableReader::qualified(std::string_view key) const {
   return name_.empty() ? std::string(key) : name_ + "." + std::string(key);
 }
 
-std::optional<double> TableReader::number(std::string_view key) const {
+template <class Read>
+auto TableReader::checked(std::string_view key, Read&& read) const -> std::optional<decltype(read(*find(key)))> {
   const toml::node* node = find(key);
   if (node == nullptr) return std::nullopt;
-  return source_.number(*node, qualified(key));
+  try {
+    return read(*node);
+  } catch (const ScenarioError& e) {
+    source_.record(e);
+    reported_keys_.emplace_back(key);
+    return std::nullopt;
+  }
+}
+
+bool TableReader::reported(std::string_view key) const {
+  return std::find(reported_keys_.begin(), reported_keys_.end(), key) != reported_keys_.end();
+}
+
+std::optional<double> TableReader::number(std::string_view key) const {
+  return checked(key, [&](const toml::node& n) { return source_.number(n, qualified(key)); });
 }
 
 std::optional<std::int64_t> TableReader::integer(std::string_view key) const {
-  const toml::node* node = find(key);
-  if (node == nullptr) return std::nullopt;
-  return source_.integer(*node, qualified(key));
+  return checked(key, [&](const toml::node& n) { return source_.integer(n, qualified(key)); });
 }
 
 std::optional<int> TableReader::integer_in(std::string_view key, int lo, int hi) const {
-  const toml::node* node = find(key);
-  if (node == nullptr) return std::nullopt;
-  return source_.integer_in(*node, qualified(key), lo, hi);
+  return checked(key, [&](const toml::node& n) { return source_.integer_in(n, qualified(key), lo, hi); });
 }
 
 std::optional<bool> TableReader::boolean(std::string_view key) const {
-  const toml::node* node = find(key);
-  if (node == nullptr) return std::nullopt;
-  return source_.boolean(*node, qualified(key));
+  return checked(key, [&](const toml::node& n) { return source_.boolean(n, qualified(key)); });
 }
 
 std::optional<std::string> TableReader::string(std::string_view key) const {
-  const toml::node* node = find(key);
-  if (node == nullptr) return std::nullopt;
-  return source_.string(*node, qualified(key));
+  return checked(key, [&](const toml::node& n) { return source_.string(n, qualified(key)); });
 }
 
 const toml::array* TableReader::array(std::string_view key) const {
-  const toml::node* node = find(key);
-  return node == nullptr ? nullptr : &source_.array(*node, qualified(key));
+  return checked(key, [&](const toml::node& n) { return &source_.array(n, qualified(key)); }).value_or(nullptr);
 }
 
 const toml::table* TableReader::table(std::string_view key) const {
-  const toml::node* node = find(key);
-  return node == nullptr ? nullptr : &source_.table(*node, qualified(key));
+  return checked(key, [&](const toml::node& n) { return &source_.table(n, qualified(key)); }).value_or(nullptr);
 }
 
 void TableReader::fail(std::string_view key, const std::string& message) const {
+  if (reported(key)) throw Source::FollowOnError{};
   source_.fail(position(key), qualified(key) + ": " + message);
 }
 
 void TableReader::fail_header(const std::string& message) const {
+  if (!reported_keys_.empty()) throw Source::FollowOnError{};
   source_.fail(header_, (name_.empty() ? std::string() : "[" + name_ + "]: ") + message);
 }
 

@@ -4,6 +4,11 @@
 // offending value's line:column. A TableReader declares the valid keys of its table up front
 // and rejects any other key at construction (with a "did you mean" suggestion, or the list of
 // valid keys), so a misspelt key can never be silently ignored.
+//
+// Errors are collected so that a file's mistakes are all reported at once (docs/SCENARIOS.md):
+// a bad key is recorded and read as absent (its default applies), and the checks of a value
+// already reported are skipped, so one mistake gives one message, not a cascade. A check that
+// cannot go on throws; Source::attempt records it and the reader goes on with the next check.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -12,6 +17,7 @@
 
 #include <toml++/toml.h>
 
+#include "sim/source_error.hpp"
 #include "sim/vec3.hpp"
 
 namespace ff::scenario_toml {
@@ -34,8 +40,30 @@ Position later_of(Position a, Position b);
 // `what` in each function names the value in messages, e.g. "thrust.terms[2]".
 class Source {
  public:
-  explicit Source(std::string name) : name_(std::move(name)) {}
+  explicit Source(std::string name) : name_(std::move(name)), errors_(name_) {}
   const std::string& name() const { return name_; }
+
+  // Runs `check`; a located error it throws is recorded and false returned (a follow-on error
+  // of a value already reported is dropped).
+  template <class Check>
+  bool attempt(Check&& check) const {
+    try {
+      check();
+      return true;
+    } catch (const FollowOnError&) {
+      return false;
+    } catch (const SourceError& e) {
+      errors_.add(e);
+      return false;
+    }
+  }
+  void record(const SourceError& e) const { errors_.add(e); }
+  bool has_errors() const { return !errors_.empty(); }
+  // Throws every recorded error as one ScenarioError (in file order, at most 20).
+  void throw_if_errors() const;
+
+  // Thrown instead of an error about a value whose own error was already recorded.
+  struct FollowOnError {};
 
   [[noreturn]] void fail(Position at, const std::string& message) const;
   [[noreturn]] void fail(const toml::node& at, const std::string& message) const;
@@ -56,6 +84,7 @@ class Source {
  private:
   [[noreturn]] void wrong_type(const toml::node& node, std::string_view what, std::string_view expected) const;
   std::string name_;
+  mutable SourceErrorList errors_;
 };
 
 // One table of the scenario. `name` is its dotted name for messages ("" for the top level,
@@ -76,7 +105,8 @@ class TableReader {
   // "formation.a_km", or just "title" at the top level.
   std::string qualified(std::string_view key) const;
 
-  // Checked values; std::nullopt (or nullptr) when the key is absent.
+  // Checked values; std::nullopt (or nullptr) when the key is absent, or when its value is
+  // wrong (the error is recorded and the key counts as reported).
   std::optional<double> number(std::string_view key) const;
   std::optional<std::int64_t> integer(std::string_view key) const;
   std::optional<int> integer_in(std::string_view key, int lo, int hi) const;
@@ -87,19 +117,29 @@ class TableReader {
 
   // Throws at the key's value (or the header if absent); the message is prefixed with the
   // qualified key.
+  // Throws Source::FollowOnError instead when the key's value was already reported.
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;
+  // Throws Source::FollowOnError instead when a value or an unknown key of the table was
+  // already reported (a "missing key" would then most often be that value read as absent, or
+  // the misspelt key).
   [[noreturn]] void fail_header(const std::string& message) const;
+  // Whether an error about the key's value was recorded.
+  bool reported(std::string_view key) const;
   // When both keys are present, throws at whichever was written later.
   void exclusive(std::string_view key_a, std::string_view key_b) const;
 
  private:
   void reject_unknown_keys() const;
+  // Reads the key's node with `read`; a wrong value is recorded and gives std::nullopt.
+  template <class Read>
+  auto checked(std::string_view key, Read&& read) const -> std::optional<decltype(read(*find(key)))>;
 
   const Source& source_;
   const toml::table& table_;
   std::string name_;
   Position header_;
   std::vector<std::string_view> valid_keys_;
+  mutable std::vector<std::string> reported_keys_;
 };
 
 // A number for messages ("%.10g": 1e-06, 7000, nan).

@@ -43,19 +43,29 @@ Vec3 geocentric_position_erfa(Body body, const Epoch& date_tt) {
   return -au_to_re(pv_heliocentric_au[0]);
 }
 
+bool within_ephemeris_range(const Epoch& date_tt) {
+  int year = 0;
+  int month = 0;
+  int day = 0;
+  double day_fraction = 0.0;
+  if (!std::isfinite(date_tt.jd1_tt) || !std::isfinite(date_tt.jd2_tt)) return false;
+  if (eraJd2cal(date_tt.jd1_tt, date_tt.jd2_tt, &year, &month, &day, &day_fraction) != 0) return false;
+  return year >= kEphemerisFirstYear && year <= kEphemerisLastYear;
+}
+
+std::string ephemeris_range_text() {
+  return std::to_string(kEphemerisFirstYear) + "-01-01 to " + std::to_string(kEphemerisLastYear) + "-12-31 TT";
+}
+
 ChebyshevEphemeris::ChebyshevEphemeris(Body body, const Epoch& epoch)
     : body_(body),
       epoch_(epoch),
       piece_tu_(units::days_to_tu(body == Body::sun ? sun_piece_days : moon_piece_days)),
       coefficient_count_(body == Body::sun ? sun_coefficients : moon_coefficients) {
-  int year = 0;
-  int month = 0;
-  int day = 0;
-  double day_fraction = 0.0;
-  if (eraJd2cal(epoch.jd1_tt, epoch.jd2_tt, &year, &month, &day, &day_fraction) != 0 || year < 1900 || year > 2100) {
+  if (!within_ephemeris_range(epoch)) {
     throw std::invalid_argument("ephemeris epoch JD(TT) " + std::to_string(epoch.jd1_tt + epoch.jd2_tt) +
-                                " is outside 1900-2100, the range over which ERFA states the accuracy of "
-                                "its Sun and Moon positions");
+                                " is outside " + ephemeris_range_text() +
+                                ", the range over which ERFA states the accuracy of its Sun and Moon positions");
   }
   const int n = coefficient_count_;
   for (int m = 0; m < n; ++m) {

@@ -18,6 +18,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <string>
 
 #include "sim/model_config.hpp"
 #include "sim/vec3.hpp"
@@ -25,6 +26,16 @@
 namespace ff {
 
 enum class Body { sun, moon };
+
+// The dates for which ERFA documents its Sun (eraEpv00) and Moon (eraMoon98) series: the years
+// 1900 to 2100 TT, from 1900-01-01T00:00:00 up to 2101-01-01T00:00:00 (excluded). The epoch of
+// every run and, with the Sun or the Moon on, its end must lie in it (the scenario checks and
+// ChebyshevEphemeris both ask these functions, so the range is stated here only).
+inline constexpr int kEphemerisFirstYear = 1900;
+inline constexpr int kEphemerisLastYear = 2100;
+bool within_ephemeris_range(const Epoch& date_tt);
+// "1900-01-01 to 2100-12-31 TT", for messages.
+std::string ephemeris_range_text();
 
 // Direct ERFA evaluation at the TT date `date_tt` (valid 1900-2100 with the accuracies above;
 // outside it they degrade, see eraEpv00's note 4). Cost: ~24 us for the Sun (eraEpv00),
@@ -59,8 +70,7 @@ class ChebyshevEphemeris {
   static constexpr int max_coefficients = 12;
   static constexpr int slot_count = 8;
 
-  // Throws std::invalid_argument unless the epoch lies in 1900-01-01..2100-12-31 TT, the
-  // range over which ERFA states the accuracy of eraEpv00.
+  // Throws std::invalid_argument unless within_ephemeris_range(epoch).
   ChebyshevEphemeris(Body body, const Epoch& epoch);
 
   // Geocentric position (R_E, GCRS axes) at t_tu time units after the epoch. Any finite

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "app/live_session.hpp"
+#include "app/replay_parameters.hpp"
 #include "app/replay_parser.hpp"
 #include "app/replay_runner.hpp"
 #include "app/replay_timeline.hpp"
@@ -121,6 +122,9 @@ class LiveRecordingReplay : public ::testing::Test {
 
 TEST_F(LiveRecordingReplay, RecordingHoldsTheChangesInTheInputFrame) {
   EXPECT_EQ(frames_, kFrames);
+  // The header keeps the pace as the user set it (--time-scale), not a rounded time per frame.
+  EXPECT_NE(recording_.find("\nspeed " + shortest_number(kTimeScale) + "\n"), std::string::npos) << recording_;
+  EXPECT_EQ(recording_.find("time-per-frame"), std::string::npos) << recording_;
   // The release of the Epsilon slider and the change it made share frame q's block (applied at q + 1).
   const auto release = recording_.find("mouse release left\napplied thrust.epsilon ");
   ASSERT_NE(release, std::string::npos) << recording_;

@@ -1,6 +1,8 @@
 // Every user error of a scenario file is a ScenarioError at the offending value's line:column.
 // Each test marks the expected position with '@' (fails_at_marker removes it and checks the
 // exact line and column) and names a fragment the message must contain.
+#include <unistd.h>
+
 #include <fstream>
 #include <optional>
 #include <string>
@@ -277,10 +279,28 @@ TEST(ScenarioErrors, UnreadableFile) {
     load_scenario(missing, scratch().asset_dir);
     FAIL() << "no error";
   } catch (const ScenarioError& e) {
-    EXPECT_EQ(std::string(e.what()), missing.string() + ":1:1: cannot open the scenario file");
+    EXPECT_EQ(std::string(e.what()), missing.string() + ": cannot open the scenario file: no such file");
   }
-  // A folder is not a scenario file either.
-  EXPECT_THROW(load_scenario(scratch().base_dir, scratch().asset_dir), ScenarioError);
+  // A folder is not a scenario file either, and the message says why.
+  try {
+    load_scenario(scratch().base_dir, scratch().asset_dir);
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              scratch().base_dir.string() + ": cannot open the scenario file: it is a directory");
+  }
+  // No permission (root reads any file, so this part needs an ordinary user).
+  const auto locked = scratch().root / "locked.toml";
+  std::ofstream(locked) << "title = \"t\"\n[run]\nduration_tu = 1\n";
+  std::filesystem::permissions(locked, std::filesystem::perms::none);
+  if (geteuid() != 0) {
+    try {
+      load_scenario(locked, scratch().asset_dir);
+      FAIL() << "no error";
+    } catch (const ScenarioError& e) {
+      EXPECT_EQ(std::string(e.what()), locked.string() + ": cannot open the scenario file: permission denied");
+    }
+  }
 }
 
 TEST(ScenarioErrors, ErrorsInLoadedFilesNameTheFile) {

@@ -70,8 +70,9 @@ inline testing::AssertionResult fails_at(std::string_view text, int line, int co
       return testing::AssertionFailure() << "error at " << e.line() << ":" << e.column() << ", expected " << line << ":"
                                          << column << " (" << e.what() << ")";
     }
-    if (std::string(e.what()) != prefix + e.message())
-      return testing::AssertionFailure() << "what() is \"" << e.what() << "\"";
+    // what() lists every error found, the first on its first line.
+    const std::string first_line = std::string(e.what()).substr(0, std::string(e.what()).find('\n'));
+    if (first_line != prefix + e.message()) return testing::AssertionFailure() << "what() is \"" << e.what() << "\"";
     if (e.file() != kSourceName) return testing::AssertionFailure() << "file() is \"" << e.file() << "\"";
     if (e.message().find(fragment) == std::string::npos) {
       return testing::AssertionFailure() << "message \"" << e.message() << "\" lacks \"" << fragment << "\"";
