@@ -130,7 +130,7 @@ LiveSession::LiveSession(const LiveSessionOptions& o) : impl_(std::make_unique<I
   if (!o.record.empty()) {
     m.recorder = std::make_unique<ReplayRecorder>(
         ReplayRecordingHeader{o.scenario_path, m.settings.width_px, m.settings.height_px, static_cast<int>(o.fps), true,
-                              LiveProducer::frame_tu(m.time_scale, o.fps), m.time_scale, 0});
+                              LiveProducer::frame_tu(m.time_scale, o.fps), 0, m.time_scale});
     m.recorded_state = ReplayParameterState::of(m.setup.thrust, m.setup.gravity, m.setup.initial.size());
   }
   if (!o.hash_log.empty()) m.hash_log = std::make_unique<AtomicFile>(o.hash_log);

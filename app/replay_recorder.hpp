@@ -48,12 +48,12 @@ struct ReplayRecordingHeader {
   int width_px = 1280, height_px = 720, fps = 30;
   bool overlay = true;
   double time_per_frame_tu = 1.0;
+  long long frames = 1;
   // A session paced by a speed (live --time-scale, simulated seconds per wall second) writes
   // `speed S`, the value as given, rather than S / fps / time unit in tu: the replay computes
   // the time per frame from it with the same expression, bit for bit, and the header shows the
   // number the user chose (5 rather than 4.999999999999999).
   std::optional<double> speed;
-  long long frames = 1;
 };
 
 class ReplayRecorder {

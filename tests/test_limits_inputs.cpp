@@ -58,6 +58,10 @@ TEST(LimitsInputs, AbsurdScenarioValuesExitTwo) {
           {"duration 1e300 days", replaced(s, "duration_tu = 10.0", "duration_days = 1e300"),
            "run.duration_days: at most 1e7 tu"},
           {"duration negative", replaced(s, "duration_tu = 10.0", "duration_tu = -1"), "must be positive"},
+          {"duration below one step", replaced(s, "duration_tu = 10.0", "duration_tu = 1e-300"),
+           "s.toml:13:15: run.duration_tu: 1e-300 tu is shorter than the integrators' smallest step"},
+          {"metres typed as km", replaced(s, "a_km = 7000.0", "a_km = 7000000"),
+           "s.toml:9:8: formation.a_km: semi-major axis 7e+06 km is beyond the Moon's distance"},
           {"sample zero", replaced(s, "sample_tu = 0.5", "sample_tu = 0"), "run.sample_tu: must be positive"},
           {"sample tiny", replaced(s, "sample_tu = 0.5", "sample_tu = 1e-300"), "samples; at most 1e8"},
           {"sample NaN", replaced(s, "sample_tu = 0.5", "sample_tu = nan"), "run.sample_tu: must be finite"},
@@ -137,6 +141,28 @@ TEST(LimitsInputs, AbsurdRenderOptionsExitTwo) {
       {" --size 64x64 --frames 2 --preset bogus", "unknown x264 preset"},
   };
   for (const auto& [options, message] : cases) expect_refused("render", {{options, tandem(), message}}, options);
+}
+
+TEST(LimitsInputs, RenderOutputTypeAndOptionPairs) {
+  TempDir dir;
+  write_text(dir / "s.toml", tandem());
+  const std::string base = "render " + quoted(dir / "s.toml") + " --size 64x64 --quiet";
+  // An unknown extension would otherwise become a folder of PNG frames.
+  const auto avi = run_formflight(base + " --frames 2 --out " + quoted(dir / "x.avi"));
+  EXPECT_EQ(avi.exit_code, 2);
+  EXPECT_NE(avi.err.find("x.avi: unknown output type '.avi'"), std::string::npos) << avi.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.avi"));
+  // Two options that set the same thing.
+  for (const std::string pair : {" --frames 2 --duration 1", " --frames 2 --speed 100 --time-per-frame 1"}) {
+    const auto r = run_formflight(base + pair + " --out " + quoted(dir / "v.mp4"));
+    EXPECT_EQ(r.exit_code, 2) << pair;
+    EXPECT_NE(r.err.find("excludes"), std::string::npos) << pair << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "v.mp4"));
+  }
+  // ".MP4" is an MP4 in any case.
+  const auto upper = run_formflight(base + " --frames 2 --out " + quoted(dir / "v.MP4"));
+  EXPECT_EQ(upper.exit_code, 0) << upper.err;
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir / "v.MP4"));
 }
 
 TEST(LimitsInputs, EveryRenderOutputNeedsForceToBeReplaced) {

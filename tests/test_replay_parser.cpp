@@ -2,8 +2,12 @@
 // cycles, and the recorder's text read back as the same timeline.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "app/live_producer.hpp"
 #include "app/replay_parameters.hpp"
 #include "app/replay_recorder.hpp"
+#include "sim/units.hpp"
 #include "test_replay_support.hpp"
 
 namespace ff::test {
@@ -28,6 +32,12 @@ bool fails_at(const std::string& text, const std::string& position, const std::s
 }
 
 const std::string kHead = "scenario \"s.toml\"\n";
+
+std::string join_names(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
 
 TEST(ReplayParser, EveryStatement) {
   const std::string text = kHead +
@@ -189,6 +199,42 @@ TEST(ReplayParser, EveryErrorAtItsPosition) {
   }
 }
 
+TEST(ReplayParser, EveryBadLineIsReportedAtOnceInFileOrder) {
+  const std::string text = kHead + "fps 0\nsize big\n@frame 2\nset thrust.epsilom 1e-6\npause now\n";
+  EXPECT_EQ(error_of(text),
+            "bad.replay:2:5: fps must be >= 1\n"
+            "bad.replay:3:6: expected WIDTHxHEIGHT such as 640x360, got 'big'\n"
+            "bad.replay:5:5: unknown parameter 'thrust.epsilom'; valid names: " +
+                join_names(replay_parameter_names()) +
+                "\n"
+                "bad.replay:6:7: unexpected 'now': expected pause");
+  // A bad scenario line is not also "names no scenario"; a file without one says so after the rest.
+  EXPECT_EQ(error_of("scenario t.toml\n"), "bad.replay:1:10: expected a double-quoted string");
+  EXPECT_EQ(error_of("fps 0\n"),
+            "bad.replay:1:5: fps must be >= 1\nbad.replay: the header names no scenario "
+            "(scenario \"FILE.toml\")");
+  // At most 20 are listed.
+  std::string many = kHead;
+  for (int k = 0; k < 25; ++k) many += "fps 0\n";
+  const std::string e = error_of(many);
+  EXPECT_EQ(std::count(e.begin(), e.end(), '\n'), 20) << e;
+  EXPECT_NE(e.find("\nbad.replay: 5 more errors not shown"), std::string::npos) << e;
+}
+
+TEST(ReplayParser, BinaryGarbageIsQuotedAndShortened) {
+  std::string garbage = kHead;
+  garbage += "\x1b[2J\x01\xff";
+  garbage += std::string(100, 'A');
+  garbage += "\n";
+  const std::string e = error_of(garbage);
+  EXPECT_EQ(
+      e.rfind("bad.replay:2:1: unknown statement '\\x1B[2J\\x01\\xFFAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAA... (106 bytes)'",
+              0),
+      0u)
+      << e;
+  for (char c : e) EXPECT_TRUE(c == '\n' || (c >= 0x20 && c < 0x7f)) << static_cast<int>(c);
+}
+
 // Designed to fail: the position check rejects a message at another column or line.
 TEST(ReplayParser, PositionCheckRejectsAWrongPosition) {
   const std::string text = kHead + "set thrust.epsilom 1e-6\n";
@@ -279,6 +325,21 @@ TEST(ReplayParser, RecorderTextReadsBackTheSame) {
     if (st.kind == Kind::applied && st.name == "thruster.2") again.overlay_applied(q, st.name, st.value);
   }
   EXPECT_EQ(again.text(dir / "out"), text);
+}
+
+// A live session's pace is written as the speed the user set; read back it gives the session's
+// time per frame to the bit (the parser and the live producer compute S / fps / time unit).
+TEST(ReplayParser, RecordedSpeedReadsBackToTheSessionsTimePerFrame) {
+  TempDir dir;
+  const double speed = 5.0 * 24 * units::time_unit_s;  // 5 tu per frame at 24 fps
+  const double frame_tu = LiveProducer::frame_tu(speed, 24);
+  ReplayRecorder recorder({dir / "s.toml", 320, 180, 24, true, frame_tu, 3, speed});
+  const std::string text = recorder.text(dir.path());
+  EXPECT_NE(text.find("\nspeed " + shortest_number(speed) + "\n"), std::string::npos) << text;
+  EXPECT_EQ(text.find("time-per-frame"), std::string::npos) << text;
+  const ReplayScript s = parse_replay_text(text, "rec.replay", dir.path());
+  ASSERT_TRUE(s.header.time_per_frame_tu);
+  EXPECT_EQ(*s.header.time_per_frame_tu, frame_tu);
 }
 
 TEST(ReplayParser, ParameterNamesAndNumbers) {

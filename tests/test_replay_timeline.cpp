@@ -102,6 +102,25 @@ TEST(ReplayTimeline, FramesOverrideKeepsTheFirstFrames) {
   EXPECT_EQ(tl.frame_times_tu[4], 60.0);
 }
 
+TEST(ReplayTimeline, FramesOverrideBeyondTheReplayIsAnError) {
+  const std::string text = tandem_header(10);
+  try {
+    resolve_replay(parse_replay_text(text, "t.replay", "."), asset_directory(), std::nullopt, 1000);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "--frames 1000 exceeds the replay's 10 frames (--frames renders only the first N)");
+  }
+  EXPECT_NO_THROW(resolve_replay(parse_replay_text(text, "t.replay", "."), asset_directory(), std::nullopt, 10));
+}
+
+TEST(ReplayTimeline, AMissingScenarioIsReportedAtTheReplayLine) {
+  const std::string text = "fps 30\nscenario \"no_such_scenario.toml\"\nframes 5\n";
+  const std::string e = error_of(text);
+  EXPECT_EQ(e.rfind("t.replay:2:10: ", 0), 0u) << e;
+  EXPECT_NE(e.find("no_such_scenario.toml: cannot open the scenario file: no such file"), std::string::npos) << e;
+}
+
 // The gate: with it, a change scheduled at frame q + 1 after frame q's snapshot was taken is
 // always in time, however slow the consumer; the trajectory is that of the change known ahead.
 TEST(ReplayTimeline, GatedProducerTakesNextFrameChangesAfterTheFrameIsSeen) {
