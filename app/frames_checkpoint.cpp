@@ -80,7 +80,8 @@ void FrameCheckpointer::frame_written(long long frames, const std::vector<std::u
     return;
   }
   const auto now = std::chrono::steady_clock::now();
-  if (signal == 0 && std::chrono::duration<double>(now - last_).count() < every_s_) return;
+  const bool due = every_s_ > 0.0 && std::chrono::duration<double>(now - last_).count() >= every_s_;
+  if (signal == 0 && !due) return;
   write_({frames, std::vector<std::uint64_t>(hashes.begin(), hashes.begin() + frames)});
   last_ = now;
   if (signal != 0) throw FramesInterrupted(signal, frames);

@@ -70,7 +70,8 @@ class FramesDiverged : public std::runtime_error {
 class FrameCheckpointer {
  public:
   using Write = std::function<void(const FramesOnDisk&)>;
-  // every_s >= 0 (0: after every frame); frames 0..resume_from - 1 are covered by the checkpoint
+  // every_s >= 0 seconds of wall time between checkpoints; 0: only when a signal asks for one,
+  // as for `run` (docs/RELIABILITY.md); frames 0..resume_from - 1 are covered by the checkpoint
   // already on disk; write stores a checkpoint (throws IoError). Call inside an InterruptGuard.
   FrameCheckpointer(double every_s, long long resume_from, Write write);
   // After frame `frames - 1` and all before it are on disk (or, before resume_from, checked);

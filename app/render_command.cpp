@@ -47,7 +47,7 @@ struct RenderOptions {
   double time_per_frame_tu = 0.0, speed = 0.0;  // 0: the scenario's duration spread over the frames
   bool quiet = false, force = false, stats = false, sequential = false, no_overlay = false;
   std::string resume;              // --resume DIR
-  double checkpoint_every_s = 10;  // wall seconds between checkpoints (PNG output); 0: every frame
+  double checkpoint_every_s = 10;  // wall seconds between checkpoints (PNG output); 0: only on SIGINT/SIGTERM
 };
 
 // The options a checkpoint keeps, as resolved (frames and time per frame as numbers, so that a
@@ -331,7 +331,7 @@ void add_render_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--resume", o->resume,
                   "continue the interrupted render into the PNG folder DIR (its checkpoint's options)");
   cmd->add_option("--checkpoint-every", o->checkpoint_every_s,
-                  "PNG output: seconds of wall time between checkpoints (0: after every frame)")
+                  "PNG output: seconds of wall time between checkpoints (0: only on SIGINT/SIGTERM)")
       ->capture_default_str();
   cmd->add_option("--frames-dir", o->frames_dir, "also write PNG frames into this folder");
   cmd->add_option("--timeseries", o->timeseries,

@@ -30,7 +30,7 @@ struct ReplayCommandOptions {
   ReplayRunOptions run;
   std::string out, frames_dir, record;
   std::string resume;              // --resume DIR
-  double checkpoint_every_s = 10;  // wall seconds between checkpoints (PNG output); 0: every frame
+  double checkpoint_every_s = 10;  // wall seconds between checkpoints (PNG output); 0: only on SIGINT/SIGTERM
 };
 
 int replay(const ReplayCommandOptions& given) {
@@ -151,7 +151,7 @@ void add_replay_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--resume", o->resume,
                   "continue the interrupted replay into the PNG folder DIR (its checkpoint's options)");
   cmd->add_option("--checkpoint-every", o->checkpoint_every_s,
-                  "PNG output: seconds of wall time between checkpoints (0: after every frame)")
+                  "PNG output: seconds of wall time between checkpoints (0: only on SIGINT/SIGTERM)")
       ->capture_default_str();
   cmd->add_option("--frames-dir", o->frames_dir, "also write PNG frames into this folder");
   cmd->add_option("--record", o->record, "write the normalized timeline of what was applied (a replay file)");

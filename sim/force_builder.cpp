@@ -27,7 +27,11 @@ std::unique_ptr<ForceSum> build_forces(const GravityConfig& gravity, const Thrus
   }
   if (gravity.sun || gravity.moon)
     forces->add(std::make_unique<ThirdBodyGravity>(ThirdBodySet{gravity.sun, gravity.moon}, gravity.epoch));
-  if (!thrust.terms.empty()) forces->add(std::make_unique<ThrustForce>(thrust, satellites));
+  // No law, or no satellite with a thruster: no thrust force (so `forces` does not list one).
+  // A later change of either rebuilds the forces (Simulation::apply).
+  bool any_thruster = thrust.has_thruster.empty();  // empty: every satellite thrusts
+  for (bool on : thrust.has_thruster) any_thruster = any_thruster || on;
+  if (!thrust.terms.empty() && any_thruster) forces->add(std::make_unique<ThrustForce>(thrust, satellites));
   return forces;
 }
 

@@ -43,12 +43,12 @@ std::vector<std::string> render_args(const fs::path& scenario, const fs::path& o
           "--timeseries",
           (out / "timeseries.csv").string(),
           "--checkpoint-every",
-          "0",
+          "1e-9",  // after every frame
           "--quiet"};
 }
 
 std::vector<std::string> resume_args(const fs::path& out) {
-  return {"render", "--resume", out.string(), "--checkpoint-every", "0", "--quiet"};
+  return {"render", "--resume", out.string(), "--checkpoint-every", "1e-9", "--quiet"};
 }
 
 class RenderResume : public test::ResumeSuite {

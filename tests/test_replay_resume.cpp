@@ -58,7 +58,7 @@ TEST_F(ReplayResume, KilledAndResumedReplayWritesTheSameFramesAndHashes) {
 
   // Session 1: SIGKILL a few milliseconds after frame 40 is on disk.
   pid_t pid =
-      test::spawn_formflight({"replay", replay, "--out", out_arg, "--checkpoint-every", "0", "--quiet"}, path("log1"));
+      test::spawn_formflight({"replay", replay, "--out", out_arg, "--checkpoint-every", "1e-9", "--quiet"}, path("log1"));
   int code = test::signal_when(
       pid, [&] { return fs::exists(frame_file(out, 40)); }, 3ms, SIGKILL, hit);
   ASSERT_TRUE(hit) << "the replay ended before the first kill (exit " << code << ")";
@@ -76,13 +76,13 @@ TEST_F(ReplayResume, KilledAndResumedReplayWritesTheSameFramesAndHashes) {
   }
 
   // Session 2: resumed, SIGKILL once frame 110 is on disk.
-  pid = test::spawn_formflight({"replay", "--resume", out_arg, "--checkpoint-every", "0", "--quiet"}, path("log2"));
+  pid = test::spawn_formflight({"replay", "--resume", out_arg, "--checkpoint-every", "1e-9", "--quiet"}, path("log2"));
   code = test::signal_when(
       pid, [&] { return fs::exists(frame_file(out, 110)); }, 3ms, SIGKILL, hit);
   ASSERT_TRUE(hit) << "the resumed replay ended before the second kill (exit " << code << ")";
 
   // Session 3: resumed, SIGTERM once frame 170 is on disk: a checkpoint, exit 143, the hint.
-  pid = test::spawn_formflight({"replay", "--resume", out_arg, "--checkpoint-every", "0", "--quiet"}, path("log3"));
+  pid = test::spawn_formflight({"replay", "--resume", out_arg, "--checkpoint-every", "1e-9", "--quiet"}, path("log3"));
   code = test::signal_when(
       pid, [&] { return fs::exists(frame_file(out, 170)); }, 3ms, SIGTERM, hit);
   ASSERT_TRUE(hit) << "the resumed replay ended before the SIGTERM (exit " << code << ")";
@@ -106,7 +106,7 @@ TEST_F(ReplayResume, ChangedReplayFileIsRefused) {
   test::write_text(replay, replay_text());
   bool hit = false;
   const pid_t pid = test::spawn_formflight(
-      {"replay", replay.string(), "--out", out.string(), "--checkpoint-every", "0", "--quiet"}, path("log_changed"));
+      {"replay", replay.string(), "--out", out.string(), "--checkpoint-every", "1e-9", "--quiet"}, path("log_changed"));
   test::signal_when(
       pid, [&] { return fs::exists(frame_file(out, 5)); }, 0ms, SIGKILL, hit);
   ASSERT_TRUE(hit);

@@ -17,6 +17,7 @@
 
 #include <Eigen/Geometry>
 
+#include "sim/force_builder.hpp"
 #include "sim/thrust.hpp"
 #include "sim/thrust_noise.hpp"
 
@@ -496,6 +497,29 @@ TEST(ThrustDescription, NamesLawAndCoupling) {
   EXPECT_NE(text.find("mean_direction"), std::string::npos) << text;
   EXPECT_NE(text.find("1 of 2"), std::string::npos) << text;
   EXPECT_EQ(force.name(), "thrust");
+}
+
+}  // namespace
+}  // namespace ff
+
+namespace ff {
+namespace {
+
+// The force list names thrust only when some satellite thrusts: with thrusters = [] (or no law)
+// there is no thrust force at all, and the list says so.
+TEST(ThrustForceList, NoThrustForceWithoutAThruster) {
+  GravityConfig gravity;
+  gravity.kind = GravityKind::point;
+  ThrustConfig thrust;
+  thrust.terms = {{1.0, 1e-6}};
+  thrust.has_thruster = {false, false};
+  EXPECT_EQ(build_forces(gravity, thrust, 2)->description(), "point_mass");
+  thrust.has_thruster = {false, true};
+  EXPECT_NE(build_forces(gravity, thrust, 2)->description().find("thrust"), std::string::npos);
+  thrust.has_thruster.clear();  // every satellite
+  EXPECT_EQ(build_forces(gravity, thrust, 2)->description(), "point_mass + thrust");
+  thrust.terms.clear();  // no law
+  EXPECT_EQ(build_forces(gravity, thrust, 2)->description(), "point_mass");
 }
 
 }  // namespace
