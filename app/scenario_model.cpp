@@ -130,14 +130,11 @@ GravityConfig read_model(const Source& source, const toml::table* table, const s
     }
   });
   field_name.clear();
-  if (kind_read && g.kind == GravityKind::harmonics) {
+  // A field given with "point" or "j2" is read and checked too: the run does not use it, but a
+  // replay (`set gravity harmonics`) or the overlay can switch to it.
+  const bool names_a_field = t.has("field") || t.has("degree") || t.has("order");
+  if (kind_read && (g.kind == GravityKind::harmonics || names_a_field)) {
     source.attempt([&] { read_harmonics(t, base_dir, asset_dir, g, field_name); });
-  } else if (kind_read) {
-    for (std::string_view key : {"field", "degree", "order"}) {
-      source.attempt([&] {
-        if (t.has(key)) t.fail(key, "is used only with gravity = \"harmonics\"");
-      });
-    }
   }
   g.earth_rotation = t.boolean("earth_rotation").value_or(g.earth_rotation);
   source.attempt([&] { read_third_bodies(t, g); });

@@ -27,7 +27,9 @@ std::string law_limits_error(const PowerTerm& term) {
 }
 
 std::vector<PowerTerm> read_terms(const TableReader& t) {
-  const toml::array& terms = *t.array("terms");
+  const toml::array* terms_array = t.array("terms");
+  if (terms_array == nullptr) throw Source::FollowOnError{};  // not an array: already reported
+  const toml::array& terms = *terms_array;
   std::vector<PowerTerm> out;
   for (std::size_t k = 0; k < terms.size(); ++k) {
     const std::string what = t.qualified("terms") + "[" + std::to_string(k) + "]";

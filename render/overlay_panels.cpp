@@ -286,6 +286,8 @@ ParameterChange parameter_window(OverlayControls& controls, const OverlaySymbols
         controls.gravity = kind;
         change.gravity = kind;
       }
+      if (!available && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip("needs a gravity field file: name one with [model] field in the scenario");
       rects.record(kGravityNames[i], last_item_rect());
     }
     rects.pop();

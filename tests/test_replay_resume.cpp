@@ -57,8 +57,8 @@ TEST_F(ReplayResume, KilledAndResumedReplayWritesTheSameFramesAndHashes) {
   bool hit = false;
 
   // Session 1: SIGKILL a few milliseconds after frame 40 is on disk.
-  pid_t pid =
-      test::spawn_formflight({"replay", replay, "--out", out_arg, "--checkpoint-every", "1e-9", "--quiet"}, path("log1"));
+  pid_t pid = test::spawn_formflight({"replay", replay, "--out", out_arg, "--checkpoint-every", "1e-9", "--quiet"},
+                                     path("log1"));
   int code = test::signal_when(
       pid, [&] { return fs::exists(frame_file(out, 40)); }, 3ms, SIGKILL, hit);
   ASSERT_TRUE(hit) << "the replay ended before the first kill (exit " << code << ")";

@@ -102,6 +102,19 @@ TEST(ReplayTimeline, FramesOverrideKeepsTheFirstFrames) {
   EXPECT_EQ(tl.frame_times_tu[4], 60.0);
 }
 
+// A J2 scenario that names a field can be switched to harmonics; without one it cannot.
+TEST(ReplayTimeline, GravityHarmonicsNeedsAFieldNamedInTheScenario) {
+  TempDir dir;
+  const std::string field = (std::filesystem::path(FORMFLIGHT_ASSET_DIR) / "gravity" / "egm96_to36.gfc").string();
+  write_text(dir / "j2_field.toml", "title = \"t\"\n[model]\ngravity = \"j2\"\nfield = \"" + field +
+                                        "\"\ndegree = 4\n[run]\nduration_tu = 100\n");
+  const std::string text = "scenario \"" + (dir / "j2_field.toml").string() +
+                           "\"\nsize 320x180\nframes 5\n@frame 2\nset gravity harmonics\n";
+  EXPECT_EQ(error_of(text), "");
+  EXPECT_NE(error_of(tandem_header(5) + "set gravity harmonics\n").find("needs a gravity field file"),
+            std::string::npos);
+}
+
 TEST(ReplayTimeline, FramesOverrideBeyondTheReplayIsAnError) {
   const std::string text = tandem_header(10);
   try {

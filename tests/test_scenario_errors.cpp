@@ -143,9 +143,9 @@ TEST(ScenarioErrors, ModelKindsBodiesAndField) {
       body_fails("[model]\nthird_bodies = [\"sun\", @\"mars\"]", "unknown body \"mars\"; valid: \"sun\", \"moon\""));
   EXPECT_TRUE(body_fails("[model]\nthird_bodies = [\"sun\", \"moon\", @\"sun\"]", "\"sun\" is listed twice"));
   EXPECT_TRUE(body_fails("[model]\nthird_bodies = [@1]", "third_bodies[0]: expected a string"));
-  EXPECT_TRUE(
-      body_fails("[model]\ngravity = \"j2\"\ndegree = @10", "model.degree: is used only with gravity = \"harmonics\""));
-  EXPECT_TRUE(body_fails("[model]\nfield = @\"egm96_to36\"", "is used only with gravity = \"harmonics\""));
+  // A field named with J2 or the point mass is checked like one for harmonics.
+  EXPECT_TRUE(body_fails("[model]\ngravity = \"j2\"\ndegree = @1", "model.degree: must be at least 2"));
+  EXPECT_TRUE(body_fails("[model]\ngravity = \"point\"\nfield = @\"nosuch\"", "gravity field file not found"));
   EXPECT_TRUE(body_fails("[model]\ngravity = \"harmonics\"\nfield = @\"nosuch\"", "gravity field file not found"));
   EXPECT_TRUE(body_fails("[model]\ngravity = \"harmonics\"\nfield = @\"missing/x.gfc\"", "missing/x.gfc"));
   EXPECT_TRUE(body_fails("[model]\ngravity = \"harmonics\"\nfield = @\"\"", "must name a gravity field"));

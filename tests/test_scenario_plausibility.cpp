@@ -69,6 +69,20 @@ TEST(ScenarioPlausibility, DurationMessagesKeepTheUnitWritten) {
   EXPECT_TRUE(fails_at_marker(with_title_and_run("", "duration_tu = @2e7"), "got 20000000 tu"));
 }
 
+// A J2 or point-mass scenario may name a field, so that a replay or the overlay can switch to
+// harmonics; the run itself keeps its gravity.
+TEST(ScenarioModelField, AFieldMayBeNamedWithAnyGravity) {
+  for (const char* gravity : {"point", "j2"}) {
+    const Scenario s = parse(
+        with_title_and_run("[model]\ngravity = \"" + std::string(gravity) + "\"\nfield = \"egm96_to36\"\ndegree = 8"));
+    EXPECT_EQ(s.gravity.kind, std::string(gravity) == "j2" ? GravityKind::j2 : GravityKind::point);
+    EXPECT_NE(s.gravity.field_path.find("egm96_to36.gfc"), std::string::npos);
+    EXPECT_EQ(s.gravity.degree, 8);
+  }
+  // Without a field named, a J2 scenario has none (the overlay greys harmonics out).
+  EXPECT_TRUE(parse(with_title_and_run("[model]\ngravity = \"j2\"")).gravity.field_path.empty());
+}
+
 TEST(ScenarioAllErrors, EveryMistakeOfTheFileInFileOrder) {
   const std::string text = lines({
       "title = \"t\"",          // 1
