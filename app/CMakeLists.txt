@@ -20,8 +20,9 @@ target_link_libraries(formflight PRIVATE formflight_app_core)
 # `formflight paper` draws its figures with PLplot's cairo drivers (Debian libplplot-dev, plplot-driver-cairo).
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 target_link_libraries(formflight_app_core PUBLIC PkgConfig::PLPLOT)
-# Live mode (app/live_*): cpp-httplib (Debian builds it as a shared library with OpenSSL, zlib and
-# brotli; its Cflags carry the matching CPPHTTPLIB_* macros), libjpeg-turbo for the stream, GLFW
-# for --window (with EGL, to hand the thread from the off-screen context to the window's).
-pkg_check_modules(FORMFLIGHT_LIVE REQUIRED IMPORTED_TARGET cpp-httplib libturbojpeg glfw3 egl)
-target_link_libraries(formflight_app_core PUBLIC PkgConfig::FORMFLIGHT_LIVE)
+# Live mode (app/live_*): Boost.Beast and Boost.Asio for HTTP (header-only, Debian libboost-dev;
+# docs/LIVE.md says why), libjpeg-turbo for the stream, GLFW for --window (with EGL, to hand the
+# thread from the off-screen context to the window's).
+find_package(Boost 1.74 REQUIRED)
+pkg_check_modules(FORMFLIGHT_LIVE REQUIRED IMPORTED_TARGET libturbojpeg glfw3 egl)
+target_link_libraries(formflight_app_core PUBLIC PkgConfig::FORMFLIGHT_LIVE Boost::headers)

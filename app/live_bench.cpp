@@ -1,6 +1,6 @@
 // `formflight bench live [--size WxH] [--fps F] [--frames N] [--trials K]`: how fast the live
 // mode is on loopback. Runs a live session of assets/scenarios/tandem.toml with its HTTP server
-// on a free loopback port and, on a client thread (cpp-httplib's client, as a browser would):
+// on a free loopback port and, on a client thread (LiveHttpClient, one request in flight, as the page's script):
 //   - frame rate: pulls N frames as JPEG (GET /frame?after=last) and counts them per wall second;
 //   - input-to-photon latency: K times, POSTs a pointer move and times until the first frame whose
 //     X-Input-Seq shows that the move had reached the overlay when the frame was drawn.
@@ -16,11 +16,10 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/live_http_client.hpp"
 #include "app/live_server.hpp"
 #include "app/live_session.hpp"
 #include "app/scenario_setup.hpp"
-// Last: it includes <resolv.h>, whose _res macro breaks Eigen's headers (they name a parameter _res).
-#include <httplib.h>
 
 namespace ff {
 
@@ -44,15 +43,14 @@ struct ClientResult {
 double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 void run_client(int port, const LiveBenchOptions& o, ClientResult& r) {
-  httplib::Client client("127.0.0.1", port);
-  client.set_read_timeout(5, 0);
+  LiveHttpClient client("127.0.0.1", port, std::chrono::seconds(5));
   long long last = -1;
   auto pull = [&](std::uint64_t& seq) {
-    auto res = client.Get("/frame?after=" + std::to_string(last));
-    if (!res || res->status != 200) throw std::runtime_error("GET /frame failed");
-    last = std::stoll(res->get_header_value("X-Frame"));
-    seq = std::stoull(res->get_header_value("X-Input-Seq"));
-    r.jpeg_bytes = res->body.size();
+    const LiveHttpAnswer res = client.get("/frame?after=" + std::to_string(last));
+    if (res.status != 200) throw std::runtime_error("GET /frame failed");
+    last = std::stoll(res.header("X-Frame"));
+    seq = std::stoull(res.header("X-Input-Seq"));
+    r.jpeg_bytes = res.body.size();
   };
   std::uint64_t seq = 0;
   for (int i = 0; i < 30; ++i) pull(seq);  // warm-up: the renderer's first frames, the caches
@@ -64,9 +62,10 @@ void run_client(int port, const LiveBenchOptions& o, ClientResult& r) {
     // A move in the empty part of the 3D view (no widget there, nothing changes the simulation).
     const std::string body = "mouse move " + std::to_string(300 + 10 * (k % 2)) + " 300\n";
     const double t0 = now_s();
-    auto res = client.Post("/input", body, "text/plain");
-    if (!res || res->status != 200) throw std::runtime_error("POST /input failed");
-    const std::uint64_t want = std::stoull(res->body.substr(res->body.find(':') + 1));
+    const LiveHttpAnswer res =
+        client.post("/input", body, {{"Content-Type", "text/plain"}, {"Origin", client.origin()}});
+    if (res.status != 200) throw std::runtime_error("POST /input failed");
+    const std::uint64_t want = std::stoull(res.body.substr(res.body.find(':') + 1));
     do pull(seq);
     while (seq < want);
     r.latency_ms.push_back(1e3 * (now_s() - t0));

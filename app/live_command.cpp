@@ -70,7 +70,6 @@ int run_live(const LiveOptions& o) {
       so.bind = o.bind;
       so.port = o.port;
       so.page_html = read_page();
-      if (!is_loopback_address(o.bind)) so.token = random_token();
       server = std::make_unique<LiveServer>(so, session->frames(), session->inbox(), session->state());
       std::fprintf(stderr, "formflight live: %s\n", server->url().c_str());
     }

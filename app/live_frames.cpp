@@ -51,6 +51,17 @@ long long LiveFrameSlot::latest_frame() const {
   return latest_ ? latest_->frame : -1;
 }
 
+long long LiveFrameSlot::wait_published(long long after, std::chrono::milliseconds timeout) {
+  std::unique_lock lock(mutex_);
+  published_.wait_for(lock, timeout, [&] { return closed_ || (latest_ && latest_->frame > after); });
+  return latest_ ? latest_->frame : -1;
+}
+
+bool LiveFrameSlot::closed() const {
+  std::lock_guard lock(mutex_);
+  return closed_;
+}
+
 LiveFrameSlot::Encoded LiveFrameSlot::wait_newer(long long after, std::chrono::milliseconds timeout) {
   std::shared_ptr<LiveFrame> frame;
   {

@@ -44,6 +44,10 @@ class LiveFrameSlot {
   // (and no jpeg) on timeout or after close().
   Encoded wait_newer(long long after, std::chrono::milliseconds timeout);
   long long latest_frame() const;
+  // Waits up to `timeout` for a frame newer than `after` without encoding it; returns the latest
+  // frame's number (-1 when none), at once after close().
+  long long wait_published(long long after, std::chrono::milliseconds timeout);
+  bool closed() const;
 
  private:
   int quality_;

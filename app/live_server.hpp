@@ -1,29 +1,29 @@
 #pragma once
-// The HTTP side of `formflight live` (cpp-httplib, Debian's libcpp-httplib): one page, a frame
-// stream pulled by the client, an input channel and a state endpoint (docs/LIVE.md, "Protocol"):
-//   GET  /                    the page (assets/live/index.html)
+// The HTTP side of `formflight live` (Boost.Beast on Boost.Asio, one I/O thread; docs/LIVE.md,
+// "Protocol" and "Threat model"): one page, a frame stream pulled by the client, an input channel
+// and a state endpoint:
+//   GET  /                    the page (assets/live/index.html); with ?token=T a 303 to the same URL
+//                             without it, setting the token cookie
 //   GET  /frame?after=N       the first frame newer than N as image/jpeg (long poll, up to 2 s, else
 //                             204); headers X-Frame (its number) and X-Input-Seq (the last input
 //                             request that had reached the overlay when it was drawn)
 //   POST /input               text/plain event lines (live_input.hpp); 200 {"seq":S}; 400 malformed
 //                             (no effect), 413 too large, 503 when the inbox is full
 //   GET  /state               JSON: frame, time, parameters in force, widget rectangles
-// Safety: with a token (any bind other than loopback) every request must carry ?token=T, else 403;
-// without one the Host header must name the loopback address (no DNS rebinding), else 403. At most
-// max_clients frame requests wait at once (503 beyond), a fixed pool of worker threads with a
-// bounded backlog serves the connections (the accept loop waits when it is full), bodies are
-// limited to kMaxInputBodyBytes, and read and write time-outs drop a stalled or vanished client.
+// Every request is read within LiveHttpLimits and checked by the access rules of live_access.hpp
+// before any work is done for it; every answer carries the security headers (no framing, no
+// sniffing, no referrer, no caching).
 #include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <memory>
 #include <mutex>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
 #include "app/live_frames.hpp"
+#include "app/live_http_limits.hpp"
 #include "render/overlay_input.hpp"
 
 namespace ff {
@@ -65,34 +65,33 @@ class LiveStateBoard {
 };
 
 struct LiveServerOptions {
-  std::string bind = "127.0.0.1";
-  int port = 8080;        // 0: any free port
-  std::string token;      // empty: no token (loopback binds)
+  std::string bind = "127.0.0.1";  // an address or a name; its first resolved address is bound
+  int port = 8080;                 // 0: any free port
+  // Empty: none when the bound address is loopback (127.0.0.0/8, ::1), else one from random_token().
+  std::string token;
   std::string page_html;  // served at /
-  std::size_t max_clients = 4;
+  LiveHttpLimits limits;
 };
-
-bool is_loopback_address(const std::string& address);
-// 32 hex digits from std::random_device (the kernel's random source on Linux).
-std::string random_token();
 
 class LiveServer {
  public:
   // Binds (throws std::runtime_error naming the address when it cannot) and serves on a thread.
   LiveServer(LiveServerOptions options, LiveFrameSlot& frames, LiveInbox& inbox, const LiveStateBoard& state);
-  ~LiveServer();  // stops serving and joins
+  // Closes the listening socket and every connection (whatever their clients do) and joins, in
+  // well under a second.
+  ~LiveServer();
   LiveServer(const LiveServer&) = delete;
   LiveServer& operator=(const LiveServer&) = delete;
 
-  int port() const { return port_; }
-  // http://ADDR:PORT/ (with ?token=T when there is a token).
+  int port() const;
+  bool has_token() const;
+  // http://ADDR:PORT/ (with ?token=T when there is a token: the one place the token is printed).
   std::string url() const;
 
- private:
   struct Impl;
+
+ private:
   std::unique_ptr<Impl> impl_;
-  int port_ = 0;
-  std::thread thread_;
 };
 
 }  // namespace ff

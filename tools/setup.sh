@@ -17,7 +17,7 @@ packages=(
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev libglm-dev libstb-dev libimgui-dev
   xplanet-images fonts-dejavu-core
   libplplot-dev plplot-driver-cairo
-  libcpp-httplib-dev libturbojpeg0-dev libglfw3-dev
+  libturbojpeg0-dev libglfw3-dev
 )
 with_tests=0
 case "${1:-}" in
