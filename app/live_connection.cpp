@@ -1,6 +1,7 @@
 #include "app/live_connection.hpp"
 
 #include <charconv>
+#include <limits>
 
 #include "app/live_access.hpp"
 #include "app/live_input.hpp"
@@ -70,6 +71,9 @@ void LiveConnection::read_request() {
   if (server_.stopping) return close();
   header_.emplace();
   header_->header_limit(static_cast<std::uint32_t>(limits_.header_bytes));
+  // The body's size is judged in on_header, by method and path (the parser's own default limit
+  // would answer every large Content-Length as malformed).
+  header_->body_limit(std::numeric_limits<std::uint64_t>::max());
   body_.reset();
   // One deadline for the whole request (header and body), not per byte: a client that trickles
   // one byte a second is dropped when it runs out, like one that sends nothing.

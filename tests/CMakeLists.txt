@@ -29,6 +29,14 @@ endfunction()
 formflight_add_tests(${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp fast 300)
 formflight_add_tests(${CMAKE_CURRENT_SOURCE_DIR}/long/test_*.cpp long 7200)
 
+# Designed to fail: the hostile-client suite's slow-client check against a server whose request
+# deadline the test's own build raises to a minute (FORMFLIGHT_HOSTILE_RAISED_LIMIT).
+add_executable(test_live_hostile_raised ${CMAKE_CURRENT_SOURCE_DIR}/test_live_hostile.cpp)
+target_link_libraries(test_live_hostile_raised PRIVATE formflight_test_support)
+target_compile_definitions(test_live_hostile_raised PRIVATE FORMFLIGHT_HOSTILE_RAISED_LIMIT)
+add_test(NAME test_live_hostile_raised COMMAND test_live_hostile_raised --gtest_filter=LiveHostile.SlowClients*)
+set_tests_properties(test_live_hostile_raised PROPERTIES LABELS fast TIMEOUT 120 WILL_FAIL TRUE)
+
 # The live mode's end-to-end tests: headless Chromium (label "browser"; packages chromium and
 # chromium-driver) and a window under Xvfb (label "window"; xvfb, xauth, xdotool). `tools/setup.sh
 # --tests` installs those packages and configures with FORMFLIGHT_REQUIRE_E2E=ON, so that in CI a

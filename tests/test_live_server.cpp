@@ -12,10 +12,10 @@
 #include <thread>
 #include <vector>
 
+#include "app/live_access.hpp"
+#include "app/live_http_client.hpp"
 #include "app/live_input.hpp"
 #include "app/live_server.hpp"
-// Last: it includes <resolv.h>, whose _res macro breaks Eigen's headers.
-#include <httplib.h>
 
 namespace ff {
 namespace {
@@ -26,18 +26,15 @@ struct Fixture {
   LiveStateBoard state;
   std::unique_ptr<LiveServer> server;
 
-  explicit Fixture(std::string token = {}) {
+  explicit Fixture(std::string token = {}, LiveHttpLimits limits = {}) {
     LiveServerOptions o;
     o.port = 0;
     o.token = std::move(token);
     o.page_html = "<html>page</html>";
+    o.limits = limits;
     server = std::make_unique<LiveServer>(o, frames, inbox, state);
   }
-  httplib::Client client() const {
-    httplib::Client c("127.0.0.1", server->port());
-    c.set_read_timeout(10, 0);
-    return c;
-  }
+  LiveHttpClient client() const { return LiveHttpClient("127.0.0.1", server->port()); }
   void publish(long long q, std::uint64_t seq) {
     auto f = frames.buffer();
     f->frame = q;
@@ -49,29 +46,34 @@ struct Fixture {
   }
 };
 
-int status_of(const httplib::Result& r) { return r ? r->status : -1; }
+int status_of(const LiveHttpAnswer& r) { return r.status; }
+
+// The page's own POST: text/plain with its origin.
+LiveHttpClient::Headers own_input(const LiveHttpClient& c) {
+  return {{"Content-Type", "text/plain"}, {"Origin", c.origin()}};
+}
 
 TEST(LiveServer, ServesThePageStateAndFrames) {
   Fixture f;
   f.state.set("{\"frame\":3}");
   f.publish(3, 7);
   auto c = f.client();
-  auto page = c.Get("/");
+  auto page = c.get("/");
   ASSERT_EQ(status_of(page), 200);
-  EXPECT_EQ(page->body, "<html>page</html>");
-  auto state = c.Get("/state");
+  EXPECT_EQ(page.body, "<html>page</html>");
+  auto state = c.get("/state");
   ASSERT_EQ(status_of(state), 200);
-  EXPECT_EQ(state->body, "{\"frame\":3}");
-  auto frame = c.Get("/frame?after=-1");
+  EXPECT_EQ(state.body, "{\"frame\":3}");
+  auto frame = c.get("/frame?after=-1");
   ASSERT_EQ(status_of(frame), 200);
-  EXPECT_EQ(frame->get_header_value("Content-Type"), "image/jpeg");
-  EXPECT_EQ(frame->get_header_value("X-Frame"), "3");
-  EXPECT_EQ(frame->get_header_value("X-Input-Seq"), "7");
-  ASSERT_GE(frame->body.size(), 4u);
-  EXPECT_EQ(static_cast<unsigned char>(frame->body[0]), 0xff);  // JPEG SOI marker
-  EXPECT_EQ(static_cast<unsigned char>(frame->body[1]), 0xd8);
-  EXPECT_EQ(status_of(c.Get("/frame?after=x")), 400);
-  EXPECT_EQ(status_of(c.Get("/frame?after=-2")), 400);
+  EXPECT_EQ(frame.header("Content-Type"), "image/jpeg");
+  EXPECT_EQ(frame.header("X-Frame"), "3");
+  EXPECT_EQ(frame.header("X-Input-Seq"), "7");
+  ASSERT_GE(frame.body.size(), 4u);
+  EXPECT_EQ(static_cast<unsigned char>(frame.body[0]), 0xff);  // JPEG SOI marker
+  EXPECT_EQ(static_cast<unsigned char>(frame.body[1]), 0xd8);
+  EXPECT_EQ(status_of(c.get("/frame?after=x")), 400);
+  EXPECT_EQ(status_of(c.get("/frame?after=-2")), 400);
 }
 
 TEST(LiveServer, LongPollWaitsForANewerFrame) {
@@ -82,27 +84,27 @@ TEST(LiveServer, LongPollWaitsForANewerFrame) {
     f.publish(1, 0);
   });
   auto c = f.client();
-  auto frame = c.Get("/frame?after=0");
+  auto frame = c.get("/frame?after=0");
   later.join();
   ASSERT_EQ(status_of(frame), 200);
-  EXPECT_EQ(frame->get_header_value("X-Frame"), "1");
+  EXPECT_EQ(frame.header("X-Frame"), "1");
 }
 
 TEST(LiveServer, InputIsDecodedStrictlyAndNumbered) {
   Fixture f;
   auto c = f.client();
-  auto ok = c.Post("/input", "mouse move 1 2\nmouse press left\n", "text/plain");
+  auto ok = c.post("/input", "mouse move 1 2\nmouse press left\n", own_input(c));
   ASSERT_EQ(status_of(ok), 200);
-  EXPECT_EQ(ok->body, "{\"seq\":1}");
-  auto bad = c.Post("/input", "mouse move 1 2\nmouse press thumb\n", "text/plain");
+  EXPECT_EQ(ok.body, "{\"seq\":1}");
+  auto bad = c.post("/input", "mouse move 1 2\nmouse press thumb\n", own_input(c));
   EXPECT_EQ(status_of(bad), 400);
-  EXPECT_NE(bad->body.find("line 2"), std::string::npos);
-  EXPECT_EQ(status_of(c.Post("/input", std::string(kMaxInputBodyBytes + 1, '\n'), "text/plain")), 413);
+  EXPECT_NE(bad.body.find("line 2"), std::string::npos);
+  EXPECT_EQ(status_of(c.post("/input", std::string(kMaxInputBodyBytes + 1, '\n'), own_input(c))), 413);
   const auto events = f.inbox.take_all();  // the bad and oversized bodies left nothing
   ASSERT_EQ(events.size(), 2u);
   EXPECT_EQ(events[0].seq, 1u);
   EXPECT_EQ(events[1].seq, 1u);
-  EXPECT_EQ(c.Post("/input", "wheel 1\n", "text/plain")->body, "{\"seq\":2}");
+  EXPECT_EQ(c.post("/input", "wheel 1\n", own_input(c)).body, "{\"seq\":2}");
 }
 
 TEST(LiveServer, FullInboxRefusesWithoutQueueing) {
@@ -112,7 +114,7 @@ TEST(LiveServer, FullInboxRefusesWithoutQueueing) {
   for (std::size_t i = 0; i < kMaxInputEvents; ++i) body += "wheel 1\n";
   int refused = 0;
   for (std::size_t i = 0; i < LiveInbox::kInboxEvents / kMaxInputEvents + 2; ++i)
-    if (status_of(c.Post("/input", body, "text/plain")) == 503) ++refused;
+    if (status_of(c.post("/input", body, own_input(c))) == 503) ++refused;
   EXPECT_EQ(refused, 2);
   EXPECT_EQ(f.inbox.take_all().size(), LiveInbox::kInboxEvents);
 }
@@ -120,10 +122,10 @@ TEST(LiveServer, FullInboxRefusesWithoutQueueing) {
 TEST(LiveServer, LoopbackRefusesForeignHostHeaders) {
   Fixture f;
   auto c = f.client();
-  EXPECT_EQ(status_of(c.Get("/state")), 200);
-  EXPECT_EQ(status_of(c.Get("/state", {{"Host", "evil.example:" + std::to_string(f.server->port())}})), 403);
-  EXPECT_EQ(status_of(c.Get("/state", {{"Host", "127.0.0.1:1"}})), 403);
-  EXPECT_EQ(status_of(c.Post("/input", {{"Host", "evil.example"}}, "wheel 1\n", "text/plain")), 403);
+  EXPECT_EQ(status_of(c.get("/state")), 200);
+  EXPECT_EQ(status_of(c.get("/state", {{"Host", "evil.example:" + std::to_string(f.server->port())}})), 403);
+  EXPECT_EQ(status_of(c.get("/state", {{"Host", "127.0.0.1:1"}})), 403);
+  EXPECT_EQ(status_of(c.post("/input", "wheel 1\n", {{"Host", "evil.example"}, {"Origin", "http://evil.example"}})), 403);
   EXPECT_TRUE(f.inbox.take_all().empty());
 }
 
@@ -133,27 +135,29 @@ TEST(LiveServer, TokenIsRequiredWhenSet) {
   EXPECT_NE(token, random_token());
   Fixture f(token);
   auto c = f.client();
-  EXPECT_EQ(status_of(c.Get("/state")), 403);
-  EXPECT_EQ(status_of(c.Get("/state?token=" + std::string(32, '0'))), 403);
-  EXPECT_EQ(status_of(c.Get("/state?token=" + token.substr(1))), 403);
-  EXPECT_EQ(status_of(c.Get("/state?token=" + token)), 200);
+  EXPECT_EQ(status_of(c.get("/state")), 403);
+  EXPECT_EQ(status_of(c.get("/state?token=" + std::string(32, '0'))), 403);
+  EXPECT_EQ(status_of(c.get("/state?token=" + token.substr(1))), 403);
+  EXPECT_EQ(status_of(c.get("/state?token=" + token)), 200);
   EXPECT_NE(f.server->url().find("?token=" + token), std::string::npos);
 }
 
 TEST(LiveServer, WaitingClientsAreBounded) {
-  Fixture f;
+  LiveHttpLimits limits;
+  limits.waiting_frames_per_address = 4;
+  Fixture f({}, limits);
   f.publish(0, 0);
-  // Four clients wait for frame 1 (held up to 2 s); a fifth is refused at once.
+  // Four clients of one address wait for frame 1 (held up to 2 s); a fifth is refused at once.
   std::atomic<int> served{0};
   std::vector<std::thread> waiting;
   for (int i = 0; i < 4; ++i)
     waiting.emplace_back([&] {
       auto c = f.client();
-      if (status_of(c.Get("/frame?after=0")) == 200) ++served;
+      if (status_of(c.get("/frame?after=0")) == 200) ++served;
     });
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   auto c = f.client();
-  EXPECT_EQ(status_of(c.Get("/frame?after=0")), 503);
+  EXPECT_EQ(status_of(c.get("/frame?after=0")), 503);
   f.publish(1, 0);
   for (auto& t : waiting) t.join();
   EXPECT_EQ(served.load(), 4);
@@ -182,16 +186,22 @@ TEST(LiveServer, VanishedClientCostsNothing) {
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   f.publish(2, 0);
   auto c = f.client();
-  auto frame = c.Get("/frame?after=1");
+  auto frame = c.get("/frame?after=1");
   ASSERT_EQ(status_of(frame), 200);
-  EXPECT_EQ(frame->get_header_value("X-Frame"), "2");
+  EXPECT_EQ(frame.header("X-Frame"), "2");
 }
 
 TEST(LiveServer, LoopbackAddresses) {
   EXPECT_TRUE(is_loopback_address("127.0.0.1"));
   EXPECT_TRUE(is_loopback_address("::1"));
   EXPECT_TRUE(is_loopback_address("localhost"));
+  EXPECT_TRUE(is_loopback_address("127.0.0.2"));
+  EXPECT_TRUE(is_loopback_address("127.255.255.254"));
+  EXPECT_TRUE(is_loopback_address("::ffff:127.0.0.1"));
   EXPECT_FALSE(is_loopback_address("0.0.0.0"));
+  EXPECT_FALSE(is_loopback_address("::"));
+  EXPECT_FALSE(is_loopback_address("128.0.0.1"));
+
   EXPECT_FALSE(is_loopback_address("192.168.1.5"));
 }
 
