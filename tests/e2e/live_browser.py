@@ -14,7 +14,9 @@ WebDriver HTTP API (python3 standard library only).
    its per-frame sim hashes, and its image hashes (same size, same renderer), equal the session's
    hash log, and its final line too (docs/REPLAY.md "Recordings": the recording contract).
 7. Starts formflight on a non-loopback bind and checks that requests without the printed token get
-   403 and with it 200.
+   403 and with it 200; then opens the printed URL in Chromium: the server moves the token into an
+   HttpOnly cookie (the page's URL drops it, its script cannot read it) and the page still gets
+   frames and posts input with the cookie alone.
 Exit status 0 when every check passed. --out DIR keeps session.replay and hashes.txt there.
 """
 import argparse
@@ -245,6 +247,21 @@ def token_check(args):
         assert http("POST", base + "input", b"wheel 1\n")[0] == 403
         assert http("GET", base + "state?token=" + token)[0] == 200
         print("token: refused without it, served with it")
+        driver = WebDriver(args.chromedriver, args.chromium)
+        try:
+            driver.cmd("POST", "/url", {"url": base + "?token=" + token})
+            wait_for("a frame in the page with the token cookie",
+                     lambda: driver.script("return document.getElementById('view').dataset.frame !== undefined;"), 30)
+            assert driver.script("return location.search;") == "", driver.script("return location.href;")
+            assert driver.script("return document.cookie;") == ""  # HttpOnly: not for scripts
+            posted = driver.cmd("POST", "/execute/async", {"script": (
+                "const done = arguments[arguments.length - 1];"
+                "fetch('/input', {method: 'POST', body: 'wheel 1\\n', headers: {'Content-Type': 'text/plain'}})"
+                ".then(r => done(r.status), e => done(String(e)));"), "args": []})
+            assert posted == 200, posted
+            print("token: moved into an HttpOnly cookie; the page's URL has none; frames and input work")
+        finally:
+            driver.close()
     finally:
         live.send_signal(signal.SIGTERM)
         assert live.wait(30) == 0
