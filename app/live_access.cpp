@@ -49,8 +49,7 @@ bool is_loopback_address(const std::string& address) {
       all = all && v4_is_loopback(reinterpret_cast<const sockaddr_in*>(a->ai_addr)->sin_addr);
     else if (a->ai_family == AF_INET6)
       all = all && v6_is_loopback(reinterpret_cast<const sockaddr_in6*>(a->ai_addr)->sin6_addr);
-    else
-      all = false;
+    else all = false;
   }
   freeaddrinfo(found);
   return all;
@@ -137,8 +136,9 @@ bool host_is_loopback(std::string_view host, int port) {
 }
 
 bool same_origin_request(std::string_view origin, std::string_view sec_fetch_site, std::string_view host) {
-  if (!origin.empty()) return !host.empty() && origin.size() == 7 + host.size() && origin.substr(0, 7) == "http://" &&
-                              origin.substr(7) == host;
+  if (!origin.empty())
+    return !host.empty() && origin.size() == 7 + host.size() && origin.substr(0, 7) == "http://" &&
+           origin.substr(7) == host;
   return sec_fetch_site == "same-origin";
 }
 

@@ -33,7 +33,9 @@ void set_security_headers(Fields& fields) {
   fields.set(http::field::cache_control, "no-store");
 }
 
-bool is_http_error(const error_code& ec) { return ec.category() == make_error_code(http::error::bad_target).category(); }
+bool is_http_error(const error_code& ec) {
+  return ec.category() == make_error_code(http::error::bad_target).category();
+}
 
 }  // namespace
 
@@ -116,7 +118,9 @@ void LiveConnection::on_header(error_code ec) {
     keep_alive_ = header_->keep_alive();
     return route_get(path, query);
   }
-  if (path != "/input") return refuse(path == "/" || path == "/state" || path == "/frame" ? Status::method_not_allowed : Status::not_found, "no such endpoint");
+  if (path != "/input")
+    return refuse(path == "/" || path == "/state" || path == "/frame" ? Status::method_not_allowed : Status::not_found,
+                  "no such endpoint");
   if (!length) return refuse(Status::length_required, "POST /input needs Content-Length");
   if (*length > limits_.body_bytes)
     return refuse(Status::payload_too_large, "body over " + std::to_string(limits_.body_bytes) + " bytes");
@@ -186,10 +190,8 @@ void LiveConnection::answer_input(const std::string& body) {
   try {
     std::vector<render::InputEvent> events = decode_input_body(body);
     const std::uint64_t seq = server_.inbox.push(std::move(events));
-    if (seq == 0)
-      send_text(Status::service_unavailable, "text/plain; charset=utf-8", "input inbox full\n");
-    else
-      send_text(Status::ok, "application/json", "{\"seq\":" + std::to_string(seq) + "}");
+    if (seq == 0) send_text(Status::service_unavailable, "text/plain; charset=utf-8", "input inbox full\n");
+    else send_text(Status::ok, "application/json", "{\"seq\":" + std::to_string(seq) + "}");
   } catch (const InputDecodeError& e) {
     // The reason quotes the offending input: printable and short whatever was sent.
     send_text(Status::bad_request, "text/plain; charset=utf-8", quote_safely(e.what(), 200) + "\n");
@@ -203,9 +205,9 @@ void LiveConnection::get_frame(long long after) {
   const bool ahead = after > latest + limits_.frames_ahead;
   if (frames.closed() || after < latest || ahead) {
     // At once: a newer frame is there, or the one asked for cannot come within a few frames.
-    const LiveFrameSlot::Encoded f =
-        latest >= 0 ? frames.wait_newer(std::min(after, latest - 1), std::chrono::milliseconds(0))
-                    : LiveFrameSlot::Encoded{};
+    const LiveFrameSlot::Encoded f = latest >= 0
+                                         ? frames.wait_newer(std::min(after, latest - 1), std::chrono::milliseconds(0))
+                                         : LiveFrameSlot::Encoded{};
     return send_frame(f);
   }
   if (server_.waiting.size() >= limits_.waiting_frames ||
@@ -286,7 +288,8 @@ void LiveConnection::refuse(Status status, const std::string& message) {
 template <class Message>
 void LiveConnection::write(Message& message) {
   stream_.expires_after(limits_.write_deadline);
-  http::async_write(stream_, message, [self = shared_from_this()](error_code ec, std::size_t) { self->on_written(ec); });
+  http::async_write(stream_, message,
+                    [self = shared_from_this()](error_code ec, std::size_t) { self->on_written(ec); });
 }
 
 void LiveConnection::on_written(error_code ec) {

@@ -136,17 +136,18 @@ constexpr std::size_t kMB = 1024 * 1024;
 // 1. Bodies: only Content-Length, at most 4 KiB, nothing encoded; refused before they are read.
 TEST_F(LiveHostile, BodiesAreRefusedWhateverTheFraming) {
   const std::string chunk = "10000\r\n" + std::string(0x10000, 'a') + "\r\n";
-  Outcome chunked = attack(head("POST /input HTTP/1.1", "Transfer-Encoding: chunked\r\nOrigin: http://" + host() + "\r\n"),
-                           chunk, 50 * kMB);
+  Outcome chunked = attack(
+      head("POST /input HTTP/1.1", "Transfer-Encoding: chunked\r\nOrigin: http://" + host() + "\r\n"), chunk, 50 * kMB);
   EXPECT_EQ(status_of_answer(chunked.answer), 411) << chunked.answer;
   EXPECT_LT(chunked.body_sent, 8 * kMB);  // the server stopped reading: the rest was never sent
-  Outcome unsized = attack(head("POST /input HTTP/1.1", "Origin: http://" + host() + "\r\n"), std::string(65536, 'a'),
-                           50 * kMB);
+  Outcome unsized =
+      attack(head("POST /input HTTP/1.1", "Origin: http://" + host() + "\r\n"), std::string(65536, 'a'), 50 * kMB);
   EXPECT_EQ(status_of_answer(unsized.answer), 411) << unsized.answer;
-  Outcome patch = attack(head("PATCH /input HTTP/1.1", "Content-Length: 20971520\r\n"), std::string(65536, 'a'), 20 * kMB);
+  Outcome patch =
+      attack(head("PATCH /input HTTP/1.1", "Content-Length: 20971520\r\n"), std::string(65536, 'a'), 20 * kMB);
   EXPECT_EQ(status_of_answer(patch.answer), 405) << patch.answer;
-  Outcome gzip = attack(head("POST /input HTTP/1.1", "Content-Length: 4000\r\nContent-Encoding: gzip\r\nOrigin: http://" +
-                                                         host() + "\r\n"),
+  Outcome gzip = attack(head("POST /input HTTP/1.1",
+                             "Content-Length: 4000\r\nContent-Encoding: gzip\r\nOrigin: http://" + host() + "\r\n"),
                         std::string(4000, '\x1f'), 4000);
   EXPECT_EQ(status_of_answer(gzip.answer), 415) << gzip.answer;
   Outcome large = attack(head("POST /input HTTP/1.1", "Content-Length: 52428800\r\nOrigin: http://" + host() + "\r\n"),
@@ -230,14 +231,15 @@ TEST_F(LiveHostile, OtherOriginsCannotDriveOrFrameTheSession) {
     EXPECT_EQ(status_of_answer(o.answer), 403) << origin << o.answer;
   }
   EXPECT_TRUE(inbox_.take_all().empty());
-  Outcome own = attack(head("POST /input HTTP/1.1", length + "Origin: http://" + host() + "\r\nConnection: close\r\n") + body);
+  Outcome own =
+      attack(head("POST /input HTTP/1.1", length + "Origin: http://" + host() + "\r\nConnection: close\r\n") + body);
   EXPECT_EQ(status_of_answer(own.answer), 200) << own.answer;
   EXPECT_EQ(inbox_.take_all().size(), 1u);
   for (const std::string target : {"/", "/state", "/nothing"}) {
     Outcome o = attack(head("GET " + target + " HTTP/1.1", "Connection: close\r\n"));
-    for (const char* header : {"X-Frame-Options: DENY", "Content-Security-Policy: frame-ancestors 'none'",
-                               "X-Content-Type-Options: nosniff", "Referrer-Policy: no-referrer",
-                               "Cache-Control: no-store"})
+    for (const char* header :
+         {"X-Frame-Options: DENY", "Content-Security-Policy: frame-ancestors 'none'", "X-Content-Type-Options: nosniff",
+          "Referrer-Policy: no-referrer", "Cache-Control: no-store"})
       EXPECT_NE(o.answer.find(std::string(header) + "\r\n"), std::string::npos) << target << ": " << header;
   }
 }

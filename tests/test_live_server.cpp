@@ -125,7 +125,8 @@ TEST(LiveServer, LoopbackRefusesForeignHostHeaders) {
   EXPECT_EQ(status_of(c.get("/state")), 200);
   EXPECT_EQ(status_of(c.get("/state", {{"Host", "evil.example:" + std::to_string(f.server->port())}})), 403);
   EXPECT_EQ(status_of(c.get("/state", {{"Host", "127.0.0.1:1"}})), 403);
-  EXPECT_EQ(status_of(c.post("/input", "wheel 1\n", {{"Host", "evil.example"}, {"Origin", "http://evil.example"}})), 403);
+  EXPECT_EQ(status_of(c.post("/input", "wheel 1\n", {{"Host", "evil.example"}, {"Origin", "http://evil.example"}})),
+            403);
   EXPECT_TRUE(f.inbox.take_all().empty());
 }
 

@@ -48,8 +48,8 @@ TEST(LiveShutdown, SigtermStopsWithinASecondWhateverTheClientsDo) {
   const std::string err = (dir / "stderr").string(), record = (dir / "session.replay").string(),
                     hashes = (dir / "session.hashes").string();
   const std::string scenario = std::string(FORMFLIGHT_ASSET_DIR) + "/scenarios/tandem.toml";
-  std::vector<std::string> args{FORMFLIGHT_BINARY, "live",   scenario, "--port",   "0",   "--size", "320x180",
-                                "--fps",           "10",     "--record", record,   "--hash-log", hashes};
+  std::vector<std::string> args{FORMFLIGHT_BINARY, "live", scenario,   "--port", "0",          "--size", "320x180",
+                                "--fps",           "10",   "--record", record,   "--hash-log", hashes};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
