@@ -1,7 +1,6 @@
 #include "app/live_access.hpp"
 
 #include <arpa/inet.h>
-#include <netdb.h>
 #include <netinet/in.h>
 #include <sys/random.h>
 
@@ -35,24 +34,6 @@ std::optional<bool> numeric_address_is_loopback(std::string_view text) {
   in6_addr v6;
   if (inet_pton(AF_INET6, s.c_str(), &v6) == 1) return v6_is_loopback(v6);
   return std::nullopt;
-}
-
-bool is_loopback_address(const std::string& address) {
-  if (const auto numeric = numeric_address_is_loopback(address)) return *numeric;
-  addrinfo hints{};
-  hints.ai_socktype = SOCK_STREAM;
-  addrinfo* found = nullptr;
-  if (getaddrinfo(address.c_str(), nullptr, &hints, &found) != 0) return false;
-  bool all = found != nullptr;
-  for (const addrinfo* a = found; a; a = a->ai_next) {
-    if (a->ai_family == AF_INET)
-      all = all && v4_is_loopback(reinterpret_cast<const sockaddr_in*>(a->ai_addr)->sin_addr);
-    else if (a->ai_family == AF_INET6)
-      all = all && v6_is_loopback(reinterpret_cast<const sockaddr_in6*>(a->ai_addr)->sin6_addr);
-    else all = false;
-  }
-  freeaddrinfo(found);
-  return all;
 }
 
 std::string random_token() {

@@ -13,11 +13,9 @@
 
 namespace ff {
 
-// True for a numeric address in 127.0.0.0/8 or ::1 (also IPv4-mapped ::ffff:127.x.y.z), and for a
-// name whose every resolved address is one of those (e.g. `localhost`); false when it resolves to
-// nothing.
-bool is_loopback_address(const std::string& address);
-// The same test on a numeric address only (no resolution): nullopt when `text` is not one.
+// Whether a numeric address is in 127.0.0.0/8 or is ::1 (also IPv4-mapped ::ffff:127.x.y.z);
+// nullopt when `text` is not a numeric address. The server asks it of the address it bound, so a
+// name is judged by what it resolved to.
 std::optional<bool> numeric_address_is_loopback(std::string_view text);
 
 // 128 bits from the kernel's random source (getrandom(2)) as 32 lowercase hex digits. Throws

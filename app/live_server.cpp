@@ -69,11 +69,21 @@ LiveServer::LiveServer(LiveServerOptions options, LiveFrameSlot& frames, LiveInb
     tcp::resolver resolver(m.io);
     const auto found = resolver.resolve(m.options.bind, std::to_string(m.options.port),
                                         tcp::resolver::numeric_service | tcp::resolver::passive);
-    const tcp::endpoint endpoint = found.begin()->endpoint();
-    m.acceptor.open(endpoint.protocol());
-    m.acceptor.set_option(tcp::acceptor::reuse_address(true));
-    m.acceptor.bind(endpoint);
-    m.acceptor.listen(64);
+    // The first resolved address that can be bound (`localhost` may name ::1 on a host without IPv6).
+    tcp::endpoint endpoint;
+    boost::system::error_code failure = boost::asio::error::host_not_found;
+    for (const auto& entry : found) {
+      boost::system::error_code ec;
+      m.acceptor.close(ec);
+      endpoint = entry.endpoint();
+      m.acceptor.open(endpoint.protocol(), ec);
+      if (!ec) m.acceptor.set_option(tcp::acceptor::reuse_address(true), ec);
+      if (!ec) m.acceptor.bind(endpoint, ec);
+      if (!ec) m.acceptor.listen(64, ec);
+      failure = ec;
+      if (!ec) break;
+    }
+    if (failure) throw boost::system::system_error(failure);
     m.port = m.acceptor.local_endpoint().port();
     // Loopback by the bound address, not by the text of --bind.
     const bool loopback = numeric_address_is_loopback(endpoint.address().to_string()).value_or(false);

@@ -192,18 +192,18 @@ TEST(LiveServer, VanishedClientCostsNothing) {
   EXPECT_EQ(frame.header("X-Frame"), "2");
 }
 
-TEST(LiveServer, LoopbackAddresses) {
-  EXPECT_TRUE(is_loopback_address("127.0.0.1"));
-  EXPECT_TRUE(is_loopback_address("::1"));
-  EXPECT_TRUE(is_loopback_address("localhost"));
-  EXPECT_TRUE(is_loopback_address("127.0.0.2"));
-  EXPECT_TRUE(is_loopback_address("127.255.255.254"));
-  EXPECT_TRUE(is_loopback_address("::ffff:127.0.0.1"));
-  EXPECT_FALSE(is_loopback_address("0.0.0.0"));
-  EXPECT_FALSE(is_loopback_address("::"));
-  EXPECT_FALSE(is_loopback_address("128.0.0.1"));
-
-  EXPECT_FALSE(is_loopback_address("192.168.1.5"));
+// Loopback by the bound address: a name that resolves to loopback gets no token (the e2e test
+// binds 0.0.0.0, which gets one).
+TEST(LiveServer, LoopbackIsTheBoundAddress) {
+  LiveFrameSlot frames;
+  LiveInbox inbox;
+  LiveStateBoard state;
+  LiveServerOptions o;
+  o.port = 0;
+  o.bind = "localhost";
+  LiveServer server(o, frames, inbox, state);
+  EXPECT_FALSE(server.has_token());
+  EXPECT_EQ(server.url(), "http://localhost:" + std::to_string(server.port()) + "/");
 }
 
 }  // namespace
