@@ -1,6 +1,7 @@
 #include "app/live_server.hpp"
 
 #include <atomic>
+#include <cstdio>
 #include <stdexcept>
 #include <thread>
 
@@ -92,8 +93,22 @@ LiveServer::LiveServer(LiveServerOptions options, LiveFrameSlot& frames, LiveInb
     throw std::runtime_error("cannot listen on " + where + ": " + e.code().message());
   }
   m.accept();
-  m.io_thread = std::thread([&m] { m.io.run(); });
-  m.watcher = std::thread([&m] { m.watch_frames(); });
+  // A handler that throws (a JPEG encoder failure) loses its own connection, not the server.
+  m.io_thread = std::thread([&m] {
+    for (;;) try {
+        m.io.run();
+        return;
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "formflight live: %s\n", e.what());
+      }
+  });
+  m.watcher = std::thread([&m] {
+    try {
+      m.watch_frames();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "formflight live: %s (long polls now wait their full time)\n", e.what());
+    }
+  });
 }
 
 LiveServer::~LiveServer() {
