@@ -1,4 +1,4 @@
-// `formflight live` stops on SIGTERM within a second whatever its clients do: with slow clients
+// `formflight live` stops on SIGTERM (and SIGINT) within a second whatever its clients do: with slow clients
 // in the middle of a request, long polls waiting and a client that never reads, the process
 // exits 0 within 1 s of the signal, every connection is closed, and the recording and the hash
 // log are written whole (docs/LIVE.md, "Shutdown").
@@ -43,7 +43,10 @@ int wait_exit(pid_t pid, std::chrono::milliseconds timeout) {
   return -1;
 }
 
-TEST(LiveShutdown, SigtermStopsWithinASecondWhateverTheClientsDo) {
+class LiveShutdown : public ::testing::TestWithParam<int> {};
+
+TEST_P(LiveShutdown, StopsWithinASecondWhateverTheClientsDo) {
+  const int signal_number = GetParam();
   test::TempDir dir;
   const std::string err = (dir / "stderr").string(), record = (dir / "session.replay").string(),
                     hashes = (dir / "session.hashes").string();
@@ -88,10 +91,11 @@ TEST(LiveShutdown, SigtermStopsWithinASecondWhateverTheClientsDo) {
   std::this_thread::sleep_for(1000ms);  // a few frames with them connected
 
   const double t0 = now_ms();
-  ASSERT_EQ(::kill(pid, SIGTERM), 0);
+  ASSERT_EQ(::kill(pid, signal_number), 0);
   const int code = wait_exit(pid, 5s);
   const double took_ms = now_ms() - t0;
-  std::printf("live: exit %d %.0f ms after SIGTERM with %zu clients connected\n", code, took_ms, clients.size());
+  std::printf("live: exit %d %.0f ms after %s with %zu clients connected\n", code, took_ms,
+              signal_number == SIGTERM ? "SIGTERM" : "SIGINT", clients.size());
   EXPECT_EQ(code, 0) << test::read_text(err);
   EXPECT_LT(took_ms, 1000.0);
   int closed = 0;
@@ -104,6 +108,8 @@ TEST(LiveShutdown, SigtermStopsWithinASecondWhateverTheClientsDo) {
   EXPECT_NE(recording.find("\nframes "), std::string::npos) << recording;
   EXPECT_NE(log.find("\nfinal sim "), std::string::npos) << log;
 }
+
+INSTANTIATE_TEST_SUITE_P(Signals, LiveShutdown, ::testing::Values(SIGTERM, SIGINT));
 
 }  // namespace
 }  // namespace ff
