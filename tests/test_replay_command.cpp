@@ -41,11 +41,12 @@ TEST_F(ReplayCommand, BadLinesAreErrorsBeforeAnythingRuns) {
     EXPECT_FALSE(std::filesystem::exists(out)) << "output created for a bad line";
     EXPECT_FALSE(std::filesystem::exists(rec));
   }
-  // A bad scenario is reported at its own line.
+  // A bad scenario is reported at its own line (the file also lacks [run]: both are listed).
   write_text(dir_ / "bad.toml", "title = \"bad\"\n[model]\ngravity = \"j3\"\n");
   const ProcessResult r = replay("scenario \"bad.toml\"\nframes 3\n", "--out '" + out + "'");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err.rfind((dir_ / "bad.toml").string() + ":3:", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find((dir_ / "bad.toml").string() + ":3:11: model.gravity"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find((dir_ / "bad.toml").string() + ":1:1: missing [run] table"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 

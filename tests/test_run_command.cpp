@@ -187,7 +187,7 @@ TEST(RunCommand, UsageErrorsExitTwo) {
   TempDir dir;
   const auto r = run_formflight("run '" + (dir / "missing.toml").string() + "' --out '" + (dir / "o").string() + "'");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("missing.toml:1:1:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("missing.toml: cannot open the scenario file: no such file"), std::string::npos) << r.err;
 }
 
 }  // namespace
