@@ -108,6 +108,27 @@ TEST(GravityBatch, AccelerationOfAFormationIsTheScalarPathsBitwise) {
   }
 }
 
+// Two satellites take the pair kernel (evaluate_two_*), which a single random pair rarely
+// exposes: GCC's SLP vectorizer once contracted its per-satellite sums into vfmsubadd in the
+// AVX-512 build, and 14 % of random pairs then differed from the scalar path in some bit. So
+// many pairs here, anywhere in the shell, every kernel the processor has.
+TEST(GravityBatch, EveryKernelGivesTheScalarBitsForManyPairs) {
+  if (lane_kernels().empty()) GTEST_SKIP() << "no AVX2 on this processor";
+  SphericalHarmonicGravity model(egm96(), 36, 36, ff::EarthRotation(0.0, false));
+  for (GravityLanes lanes : lane_kernels()) {
+    model.set_lanes(lanes);
+    std::size_t bad = 0;
+    for (std::uint64_t seed = 0; seed < 1000; ++seed) {
+      const auto p = points(5, 1000 + seed);
+      const std::vector<Vec3> pair = {p[3], p[4]};
+      std::vector<SphericalHarmonicGravity::FixedValue> out(2);
+      model.evaluate_fixed_batch(pair, out);
+      bad += mismatches(model, pair, out);
+    }
+    EXPECT_EQ(bad, 0u) << model.lane_count() << " lanes: pairs whose bits differ from the scalar path";
+  }
+}
+
 // Designed to fail: the batch is fed points that differ from the single evaluations' points by
 // one ulp in one coordinate of one satellite per group; the check must see exactly those.
 TEST(GravityBatch, PerturbedInputIsRejected) {
