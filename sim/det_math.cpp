@@ -123,7 +123,15 @@ DD exact_product(double n, double part) {
 DD reduce_half_pi(double x, int& quadrant) {
   const double n = std::floor(x * kTwoOverPi + 0.5);
   DD r = {x, 0.0};
-  for (double part : kHalfPiParts) r = add(r, neg(exact_product(n, part)));
+  if (std::fabs(n) < 0x1p20) {
+    // n times a 33-bit part is exact in double: no two-product needed.
+    r = two_sum(x, -n * kHalfPiParts[0]);
+    r = add(r, -n * kHalfPiParts[1]);
+    r = add(r, -n * kHalfPiParts[2]);
+    r = add(r, -n * kHalfPiParts[3]);
+  } else {
+    for (double part : kHalfPiParts) r = add(r, neg(exact_product(n, part)));
+  }
   quadrant = static_cast<int>(n - 4.0 * std::floor(0.25 * n));
   return r;
 }
@@ -152,19 +160,19 @@ constexpr DD kTwoThirds = {2.0 * reciprocal(3.0).hi, 2.0 * reciprocal(3.0).lo};
 constexpr DD kTwoFifths = {2.0 * reciprocal(5.0).hi, 2.0 * reciprocal(5.0).lo};
 
 // sin(r) for |r| <= pi/4 + tiny: r - r^3/6 in double-double, the rest of the Taylor series
-// (to r^23/23!, truncation < 2^-80) in double.
+// (to r^21/21!, truncation < 2^-75) in double.
 DD sin_kernel(DD r) {
   const DD z = mul(r, r);
-  const double tail = alternating_factorial_series(z.hi, 2, 11, 1);  // 1/5! - z/7! + ...
+  const double tail = alternating_factorial_series(z.hi, 2, 10, 1);  // 1/5! - z/7! + ... + z^8/21!
   const double x5 = z.hi * z.hi * r.hi;
   return add(add(r, neg(mul(mul(z, r), kSixth))), x5 * tail);
 }
 
-// cos(r) for |r| <= pi/4 + tiny: 1 - r^2/2 + r^4/24 in double-double, the rest (to r^22/22!)
+// cos(r) for |r| <= pi/4 + tiny: 1 - r^2/2 + r^4/24 in double-double, the rest (to r^20/20!)
 // in double.
 DD cos_kernel(DD r) {
   const DD z = mul(r, r);
-  const double tail = alternating_factorial_series(z.hi, 3, 11, 0);  // -1/6! + z/8! - ...
+  const double tail = alternating_factorial_series(z.hi, 3, 10, 0);  // -1/6! + z/8! - ... + z^7/20!
   const double z3 = z.hi * z.hi * z.hi;
   return add(add(add(DD{1.0, 0.0}, DD{-0.5 * z.hi, -0.5 * z.lo}), mul(mul(z, z), kTwentyFourth)), z3 * tail);
 }
@@ -275,7 +283,7 @@ void sincos(double x, double& sin_x, double& cos_x) {
 double atan(double x) {
   if (std::isnan(x)) return x;
   const double a = std::fabs(x);
-  if (a < 0x1p-27) return x;  // atan x = x (1 - x^2/3): below half an ulp
+  if (a < 0x1p-27) return x;                                   // atan x = x (1 - x^2/3): below half an ulp
   if (a > 0x1p60) return std::copysign(round_dd(kHalfPi), x);  // pi/2 - 1/x: 1/x below half an ulp
   const DD value = a <= 1.0 ? atan_unit(DD{a, 0.0}) : add(kHalfPi, neg(atan_unit(div(DD{1.0, 0.0}, DD{a, 0.0}))));
   return std::copysign(round_dd(value), x);

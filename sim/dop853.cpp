@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "sim/det_math.hpp"
 #include "sim/dop853_coefficients.hpp"
 
 namespace ff {
@@ -115,7 +116,7 @@ double Dop853::initial_step() {
     }
   der2 = std::sqrt(der2) / h;
   const double der12 = std::max(std::abs(der2), std::sqrt(dnf));
-  const double h1 = der12 <= 1e-15 ? std::max(1e-6, h * 1e-3) : std::pow(0.01 / der12, 1.0 / 8.0);
+  const double h1 = der12 <= 1e-15 ? std::max(1e-6, h * 1e-3) : det::pow(0.01 / der12, 1.0 / 8.0);
   const double chosen = std::min({100.0 * h, h1, options_.max_step_tu});
   return std::isfinite(chosen) ? chosen : 0.0;  // a non-finite guess collapses at the first step
 }
@@ -169,13 +170,13 @@ RunStatus Dop853::take_step() {
     const double err = h * err5 * std::sqrt(1.0 / (n_components * deno));
     if (!std::isfinite(err) || !all_finite(r_new_) || !all_finite(v_new_)) return RunStatus::non_finite;
 
-    const double fac11 = std::pow(err, kExponent);
+    const double fac11 = det::pow(err, kExponent);
     if (err <= 1.0) {
       const RunStatus state_status = check_state(r_new_, v_new_);
       if (state_status != RunStatus::ok) return state_status;
       (*f_)(t_.plus(h), r_new_, acc_[kFsal]);
       if (!all_finite(acc_[kFsal])) return RunStatus::non_finite;
-      const double fac = std::clamp(fac11 / std::pow(err_old_, kBeta) / kSafety, 1.0 / kMaxFactor, 1.0 / kMinFactor);
+      const double fac = std::clamp(fac11 / det::pow(err_old_, kBeta) / kSafety, 1.0 / kMaxFactor, 1.0 / kMinFactor);
       double h_new = std::min(h / fac, options_.max_step_tu);
       if (reject_) h_new = std::min(h_new, h);
       err_old_ = std::max(err, 1e-4);

@@ -6,7 +6,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/det_math.hpp"
 #include "sim/epoch.hpp"
+#include "sim/solar_system_series.hpp"
 #include "sim/units.hpp"
 
 namespace ff {
@@ -30,17 +32,11 @@ Vec3 au_to_re(const double p_au[3]) { return Vec3(p_au[0], p_au[1], p_au[2]) * r
 
 }  // namespace
 
-Vec3 geocentric_position_erfa(Body body, const Epoch& date_tt) {
-  if (body == Body::moon) {
-    double pv_au[2][3];
-    eraMoon98(date_tt.jd1_tt, date_tt.jd2_tt, pv_au);
-    return au_to_re(pv_au[0]);
-  }
-  // Status +1 (date outside 1900-2100) only says that the accuracy degrades (see header).
-  double pv_heliocentric_au[2][3];
-  double pv_barycentric_au[2][3];
-  eraEpv00(date_tt.jd1_tt, date_tt.jd2_tt, pv_heliocentric_au, pv_barycentric_au);
-  return -au_to_re(pv_heliocentric_au[0]);
+Vec3 geocentric_position(Body body, const Epoch& date_tt) {
+  double p_au[3];
+  if (body == Body::moon) moon_geocentric_au(date_tt.jd1_tt, date_tt.jd2_tt, p_au);
+  else sun_geocentric_au(date_tt.jd1_tt, date_tt.jd2_tt, p_au);
+  return au_to_re(p_au);
 }
 
 ChebyshevEphemeris::ChebyshevEphemeris(Body body, const Epoch& epoch)
@@ -59,7 +55,7 @@ ChebyshevEphemeris::ChebyshevEphemeris(Body body, const Epoch& epoch)
   }
   const int n = coefficient_count_;
   for (int m = 0; m < n; ++m) {
-    for (int j = 0; j < n; ++j) cos_table_[m][j] = std::cos(units::pi * m * (j + 0.5) / n);
+    for (int j = 0; j < n; ++j) cos_table_[m][j] = det::cos(units::pi * m * (j + 0.5) / n);
   }
 }
 
@@ -71,7 +67,7 @@ void ChebyshevEphemeris::build(Piece& piece, std::int64_t index) const {
   for (int j = 0; j < n; ++j) {
     // Node x_j = cos(pi (j + 1/2) / n) of [-1, 1], mapped onto the piece.
     const double node_tu = start_tu + half_tu * (1.0 + cos_table_[1][j]);
-    node_positions[j] = geocentric_position_erfa(body_, epoch_plus_tu(epoch_, node_tu));
+    node_positions[j] = geocentric_position(body_, epoch_plus_tu(epoch_, node_tu));
   }
   // c_m = (2/n) sum_j f(x_j) T_m(x_j), summed in a fixed order.
   for (int axis = 0; axis < 3; ++axis) {

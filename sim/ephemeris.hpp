@@ -3,15 +3,17 @@
 // GCRS axes (the J2000.0 mean equator and equinox to within 23 mas), origin at the Earth's
 // centre, lengths in R_E (units.hpp).
 //
-// Sources (ERFA, liberfa):
-// - Moon: eraMoon98, Meeus's full lunar series (Astronomical Algorithms, 2nd ed., ch. 47)
-//   rotated to the GCRS. ERFA documents, against ELP/MPP02 over 1950-2100, RMS errors of
-//   2.9 arcsec and 6.1 km, worst case 18.3 arcsec and 31.7 km.
-// - Sun: minus the heliocentric position of the Earth from eraEpv00 (a simplified VSOP2000).
-//   ERFA documents, against JPL DE405 over 1900-2100, heliocentric position errors of
-//   3.7 km RMS and 11.2 km worst case. eraEpv00 gives BCRS axes, which we use as GCRS axes:
-//   the two differ by relativistic terms of order 1e-8 (a fraction of a kilometre at 1 AU),
-//   far below the 11 km. eraEpv00 takes TDB; we pass TT, which differs by under 1.7 ms
+// Sources (solar_system_series.hpp, evaluated with det_math.hpp so that the bits depend only
+// on the date, not on the CPU's libm variant; ERFA is the test oracle):
+// - Moon: Meeus's full lunar series (Astronomical Algorithms, 2nd ed., ch. 47), the algorithm
+//   of ERFA's eraMoon98, rotated to the GCRS. ERFA documents, against ELP/MPP02 over
+//   1950-2100, RMS errors of 2.9 arcsec and 6.1 km, worst case 18.3 arcsec and 31.7 km.
+// - Sun: minus the heliocentric position of the Earth from the 671 largest terms of eraEpv00's
+//   series (a simplified VSOP2000). ERFA documents, against JPL DE405 over 1900-2100,
+//   heliocentric position errors of 3.7 km RMS and 11.2 km worst case for the full series; the
+//   terms left out add at most 12 km (measured against eraEpv00). The BCRS axes of the series
+//   serve as GCRS axes: the two differ by relativistic terms of order 1e-8 (a fraction of a
+//   kilometre at 1 AU). The series takes TDB; we pass TT, which differs by under 1.7 ms
 //   (5 cm of Sun-Earth motion).
 // The position is geometric (no light time, no aberration): it is where the body is at that
 // instant, which is what a Newtonian third-body acceleration needs.
@@ -26,12 +28,11 @@ namespace ff {
 
 enum class Body { sun, moon };
 
-// Direct ERFA evaluation at the TT date `date_tt` (valid 1900-2100 with the accuracies above;
-// outside it they degrade, see eraEpv00's note 4). Cost: ~24 us for the Sun (eraEpv00),
-// ~2 us for the Moon (eraMoon98).
-Vec3 geocentric_position_erfa(Body body, const Epoch& date_tt);
+// Direct evaluation of the series at the TT date `date_tt` (valid 1900-2100 with the accuracies
+// above; outside it they degrade).
+Vec3 geocentric_position(Body body, const Epoch& date_tt);
 
-// A piecewise Chebyshev interpolant of geocentric_position_erfa as a function of t_tu since
+// A piecewise Chebyshev interpolant of geocentric_position as a function of t_tu since
 // an epoch, for force evaluations (the Sun's eraEpv00 costs several 36x36 field evaluations).
 //
 // Time is cut into pieces [k h, (k+1) h) counted from the epoch; piece k is the Chebyshev

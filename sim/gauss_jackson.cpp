@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/det_math.hpp"
 #include "sim/integrator_support.hpp"
 #include "sim/units.hpp"
 
@@ -74,7 +75,7 @@ double GaussJackson8::steps_per_revolution(double tolerance) {
   //    the least that still works for LEO): N never goes below 24.
   constexpr double kReferenceSteps = 100.0, kReferenceError = 6.3e-14, kOrder = 10.9;
   constexpr double kConvergedPredictorSteps = 160.0, kMinimumSteps = 24.0;
-  double n = kReferenceSteps * std::pow(kReferenceError / tolerance, 1.0 / kOrder);
+  double n = kReferenceSteps * det::pow(kReferenceError / tolerance, 1.0 / kOrder);
   if (2.0 * n >= kConvergedPredictorSteps) n = std::max(n, kConvergedPredictorSteps);
   return std::max(n, kMinimumSteps);
 }
@@ -86,7 +87,7 @@ double GaussJackson8::automatic_step_tu(const FormationState& s, double toleranc
   // the factor (1 + 2 e^0.6), normalised to the calibration orbit e = 0.01, compensates that
   // to within a factor ~2 for e <= 0.5 (fitted to those measurements).
   const auto eccentricity_factor = [](double e) {
-    return (1.0 + 2.0 * std::pow(e, 0.6)) / (1.0 + 2.0 * std::pow(0.01, 0.6));
+    return (1.0 + 2.0 * det::pow(e, 0.6)) / (1.0 + 2.0 * det::pow(0.01, 0.6));
   };
   double h_min = std::numeric_limits<double>::infinity();
   const double n = steps_per_revolution(tolerance);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/det_math.hpp"
 #include "sim/units.hpp"
 
 namespace ff {
@@ -22,10 +23,10 @@ double solve_kepler(double mean_anomaly_rad, double e) {
   // Newton on f(E) = E - e sin E - M with M reduced to (-pi, pi]; the start E = M + e sin M
   // (or pi for high e) converges monotonically for 0 <= e < 1.
   const double m = wrap_pi(mean_anomaly_rad);
-  double ecc_anomaly = e < 0.8 ? m + e * std::sin(m) : (m >= 0.0 ? units::pi : -units::pi);
+  double ecc_anomaly = e < 0.8 ? m + e * det::sin(m) : (m >= 0.0 ? units::pi : -units::pi);
   for (int iteration = 0; iteration < 50; ++iteration) {
-    const double f = ecc_anomaly - e * std::sin(ecc_anomaly) - m;
-    const double step = f / (1.0 - e * std::cos(ecc_anomaly));
+    const double f = ecc_anomaly - e * det::sin(ecc_anomaly) - m;
+    const double step = f / (1.0 - e * det::cos(ecc_anomaly));
     ecc_anomaly -= step;
     if (std::abs(step) <= 1e-15 * (1.0 + std::abs(ecc_anomaly))) break;
   }
@@ -37,7 +38,7 @@ CartesianState elements_to_state(const KeplerElements& el, double mu) {
   if (!(el.e >= 0.0 && el.e < 1.0) || !(el.a > 0.0))
     throw std::domain_error("elements_to_state: need a > 0 and 0 <= e < 1");
   const double ecc_anomaly = solve_kepler(el.mean_anomaly_rad, el.e);
-  const double cos_e = std::cos(ecc_anomaly), sin_e = std::sin(ecc_anomaly);
+  const double cos_e = det::cos(ecc_anomaly), sin_e = det::sin(ecc_anomaly);
   const double b_over_a = std::sqrt(1.0 - el.e * el.e);
   // Perifocal coordinates (P towards pericentre, Q 90 deg ahead in the orbit plane).
   const double x_p = el.a * (cos_e - el.e);
@@ -47,9 +48,9 @@ CartesianState elements_to_state(const KeplerElements& el, double mu) {
   const double vx_p = -n_a2_over_r * sin_e;
   const double vy_p = n_a2_over_r * b_over_a * cos_e;
 
-  const double cw = std::cos(el.argp_rad), sw = std::sin(el.argp_rad);
-  const double co = std::cos(el.raan_rad), so = std::sin(el.raan_rad);
-  const double ci = std::cos(el.i_rad), si = std::sin(el.i_rad);
+  const double cw = det::cos(el.argp_rad), sw = det::sin(el.argp_rad);
+  const double co = det::cos(el.raan_rad), so = det::sin(el.raan_rad);
+  const double ci = det::cos(el.i_rad), si = det::sin(el.i_rad);
   const Vec3 p(co * cw - so * sw * ci, so * cw + co * sw * ci, sw * si);
   const Vec3 q(-co * sw - so * cw * ci, -so * sw + co * cw * ci, cw * si);
   return {x_p * p + y_p * q, vx_p * p + vy_p * q};
@@ -88,25 +89,28 @@ KeplerElements state_to_elements(const CartesianState& s, double mu) {
   el.e = e_vec.norm();
   require_elliptic(el.a, el.e);
   const double h_norm = h.norm();
-  el.i_rad = std::atan2(std::hypot(h.x(), h.y()), h.z());
-  const bool equatorial = std::hypot(h.x(), h.y()) <= kSmallSinInclination * h_norm;
+  // sqrt rather than std::hypot: only IEEE operations in the simulation (det_math.hpp); h is
+  // of order one, far from overflow.
+  const double h_xy = std::sqrt(h.x() * h.x() + h.y() * h.y());
+  el.i_rad = det::atan2(h_xy, h.z());
+  const bool equatorial = h_xy <= kSmallSinInclination * h_norm;
   // Node vector along z x h; for an equatorial orbit the x axis stands in for it.
   const Vec3 node = equatorial ? Vec3(1.0, 0.0, 0.0) : Vec3(-h.y(), h.x(), 0.0).normalized();
-  el.raan_rad = equatorial ? 0.0 : wrap_two_pi(std::atan2(node.y(), node.x()));
+  el.raan_rad = equatorial ? 0.0 : wrap_two_pi(det::atan2(node.y(), node.x()));
   const Vec3 w_hat = h / h_norm;
   const Vec3 node_perp = w_hat.cross(node);  // 90 deg ahead of the node in the orbit plane
   // Argument of latitude u (angle from node to r in the direction of motion).
-  const double u = std::atan2(r.dot(node_perp), r.dot(node));
+  const double u = det::atan2(r.dot(node_perp), r.dot(node));
   if (el.e <= kSmallEccentricity) {
     el.e = 0.0;
     el.argp_rad = 0.0;
     el.mean_anomaly_rad = wrap_two_pi(u);
     return el;
   }
-  el.argp_rad = wrap_two_pi(std::atan2(e_vec.dot(node_perp), e_vec.dot(node)));
+  el.argp_rad = wrap_two_pi(det::atan2(e_vec.dot(node_perp), e_vec.dot(node)));
   const double nu = u - el.argp_rad;  // true anomaly
-  const double ecc_anomaly = std::atan2(std::sqrt(1.0 - el.e * el.e) * std::sin(nu), el.e + std::cos(nu));
-  el.mean_anomaly_rad = wrap_two_pi(ecc_anomaly - el.e * std::sin(ecc_anomaly));
+  const double ecc_anomaly = det::atan2(std::sqrt(1.0 - el.e * el.e) * det::sin(nu), el.e + det::cos(nu));
+  el.mean_anomaly_rad = wrap_two_pi(ecc_anomaly - el.e * det::sin(ecc_anomaly));
   return el;
 }
 
@@ -138,7 +142,7 @@ double mean_longitude(const Vec3& r, const Vec3& v, double mu) {
   const double b = 1.0 / (1.0 + root);
   const double cos_f = k + ((1.0 - k * k * b) * x1 - h * k * b * y1) / (a * root);
   const double sin_f = h + ((1.0 - h * h * b) * y1 - h * k * b * x1) / (a * root);
-  const double ecc_longitude = std::atan2(sin_f, cos_f);
+  const double ecc_longitude = det::atan2(sin_f, cos_f);
   return wrap_two_pi(ecc_longitude + h * cos_f - k * sin_f);
 }
 

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "sim/det_math.hpp"
 #include "sim/units.hpp"
 
 namespace ff {
@@ -361,7 +362,7 @@ SphericalHarmonicGravity::FixedValue SphericalHarmonicGravity::evaluate_fixed(co
 
 double SphericalHarmonicGravity::potential(double t_tu, const Vec3& r_inertial) const {
   const double eta = rotation_.angle_rad(t_tu);
-  const double ce = std::cos(eta), se = std::sin(eta);
+  const double ce = det::cos(eta), se = det::sin(eta);
   const Vec3 r_fixed(ce * r_inertial.x() + se * r_inertial.y(), ce * r_inertial.y() - se * r_inertial.x(),
                      r_inertial.z());
   return evaluate_fixed(r_fixed).potential;
@@ -369,7 +370,7 @@ double SphericalHarmonicGravity::potential(double t_tu, const Vec3& r_inertial) 
 
 void SphericalHarmonicGravity::add_acceleration(double t_tu, std::span<const Vec3> r, std::span<Vec3> a_tu2) const {
   const double eta = rotation_.angle_rad(t_tu);
-  const double ce = std::cos(eta), se = std::sin(eta);
+  const double ce = det::cos(eta), se = det::sin(eta);
   // Rz(-eta): inertial to Earth-fixed; Rz(eta): the gradient back to inertial.
   const auto to_fixed = [&](const Vec3& p, double& x, double& y, double& z) {
     x = ce * p.x() + se * p.y();

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/det_math.hpp"
 #include "sim/units.hpp"
 
 namespace ff::theory {
@@ -77,9 +78,9 @@ double scaled_mean_distance_power(double n, double t) {
   require(std::isfinite(t), "t = theta/etilde must be finite");
   const double half_n = 0.5 * n;
   return periodic_mean([t, half_n](double w) {
-    const double c = std::cos(w);
-    const double u = t + 2.0 * std::sin(w);
-    return std::pow(c * c + u * u, half_n);
+    const double c = det::cos(w);
+    const double u = t + 2.0 * det::sin(w);
+    return det::pow(c * c + u * u, half_n);
   });
 }
 
@@ -89,10 +90,10 @@ double scaled_mean_distance_power_d2(double n, double t) {
   // d^2/dt^2 f^n = n f^(n-4) (f^2 + (n-2) u^2) with u = t + 2 sin w = d(f^2/2)/dt.
   const double exponent = 0.5 * n - 2.0;
   return periodic_mean([n, t, exponent](double w) {
-    const double c = std::cos(w);
-    const double u = t + 2.0 * std::sin(w);
+    const double c = det::cos(w);
+    const double u = t + 2.0 * det::sin(w);
     const double f2 = c * c + u * u;
-    return n * std::pow(f2, exponent) * (f2 + (n - 2.0) * u * u);
+    return n * det::pow(f2, exponent) * (f2 + (n - 2.0) * u * u);
   });
 }
 
@@ -100,7 +101,7 @@ double mean_distance_power(double n, double a, double etilde, double theta_rad) 
   require_power(n);
   require_orbit(a, etilde);
   require(std::isfinite(theta_rad), "theta must be finite");
-  return std::pow(a * etilde, n) * scaled_mean_distance_power(n, theta_rad / etilde);
+  return det::pow(a * etilde, n) * scaled_mean_distance_power(n, theta_rad / etilde);
 }
 
 double mean_delta_coeff() { return scaled_mean_distance_power(1.0, 0.0); }
@@ -119,7 +120,7 @@ double theta_omega_squared(double a, double etilde, std::span<const PowerTerm> t
   for (const PowerTerm& term : terms) {
     require_power(term.power);
     require(std::isfinite(term.coefficient), "term coefficient must be finite");
-    sum.add(term.coefficient * std::pow(a * etilde, term.power - 2.0) * d2_by_power(term.power));
+    sum.add(term.coefficient * det::pow(a * etilde, term.power - 2.0) * d2_by_power(term.power));
   }
   return thrusters_factor * sum.value();
 }

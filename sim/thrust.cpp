@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "sim/det_math.hpp"
 #include "sim/thrust_noise.hpp"
 #include "sim/thrust_pairs.hpp"
 
@@ -37,7 +38,7 @@ double distance_power(double x, double exponent) {
     }
     return exponent < 0.0 ? 1.0 / value : value;
   }
-  return std::pow(x, exponent);
+  return det::pow(x, exponent);
 }
 
 // The paper's direction cosine modification with renormalization, keeping the magnitude of a.

@@ -46,8 +46,8 @@ long long ulp_distance(double a, double b) {
 }
 
 struct Sweep {
-  double max_error_ulp = 0.0;     // against long double
-  long long max_libm_ulp = 0;     // against glibc double
+  double max_error_ulp = 0.0;  // against long double
+  long long max_libm_ulp = 0;  // against glibc double
   double libm_equal_fraction = 0.0;
 };
 
@@ -102,11 +102,10 @@ TEST(DetMath, SinCosWithinOneUlp) {
   const auto c = [](double x) { return ff::det::cos(x); };
   const auto ls = [](double x) { return std::sin(x); };
   const auto lc = [](double x) { return std::cos(x); };
-  for (const auto& [range, args] :
-       {std::pair{std::string("[-pi, pi]"), uniform(-3.2, 3.2, kCount, 1)},
-        std::pair{std::string("[-1e3, 1e3]"), uniform(-1e3, 1e3, kCount, 2)},
-        std::pair{std::string("[-1.6e6, 1.6e6]"), uniform(-1.6e6, 1.6e6, kCount, 3)},
-        std::pair{std::string("2^-30..2^20 log"), log_uniform(-30, 20, kCount, 4, true)}}) {
+  for (const auto& [range, args] : {std::pair{std::string("[-pi, pi]"), uniform(-3.2, 3.2, kCount, 1)},
+                                    std::pair{std::string("[-1e3, 1e3]"), uniform(-1e3, 1e3, kCount, 2)},
+                                    std::pair{std::string("[-1.6e6, 1.6e6]"), uniform(-1.6e6, 1.6e6, kCount, 3)},
+                                    std::pair{std::string("2^-30..2^20 log"), log_uniform(-30, 20, kCount, 4, true)}}) {
     expect_accurate("sin " + range, s, ls, sinl_, args);
     expect_accurate("cos " + range, c, lc, cosl_, args);
   }
@@ -303,9 +302,7 @@ std::size_t changed_bits(const std::vector<CommittedValue>& values) {
   return changed;
 }
 
-TEST(DetMath, CommittedBitsHold) {
-  EXPECT_EQ(changed_bits({std::begin(kCommitted), std::end(kCommitted)}), 0u);
-}
+TEST(DetMath, CommittedBitsHold) { EXPECT_EQ(changed_bits({std::begin(kCommitted), std::end(kCommitted)}), 0u); }
 
 // Designed to fail: one committed value moved by one ulp must be seen.
 TEST(DetMath, OneUlpChangeIsSeen) {
@@ -331,11 +328,24 @@ TEST(DetMath, SpecialValues) {
   }
   EXPECT_EQ(ff::det::atan(inf), half_pi);
   EXPECT_EQ(ff::det::atan(-inf), -half_pi);
-  const double atan2_cases[][3] = {
-      {0.0, 0.0, 0.0},       {-0.0, 0.0, -0.0},    {0.0, -0.0, pi},     {-0.0, -0.0, -pi},  {0.0, -1.0, pi},
-      {-0.0, -1.0, -pi},     {0.0, 1.0, 0.0},      {-0.0, 1.0, -0.0},   {1.0, 0.0, half_pi}, {-1.0, -0.0, -half_pi},
-      {1.0, -inf, pi},       {-1.0, -inf, -pi},    {1.0, inf, 0.0},     {-1.0, inf, -0.0},  {inf, 3.0, half_pi},
-      {inf, inf, pi / 4.0},  {-inf, -inf, -3.0 * pi / 4.0}, {inf, -inf, 2.356194490192345}};
+  const double atan2_cases[][3] = {{0.0, 0.0, 0.0},
+                                   {-0.0, 0.0, -0.0},
+                                   {0.0, -0.0, pi},
+                                   {-0.0, -0.0, -pi},
+                                   {0.0, -1.0, pi},
+                                   {-0.0, -1.0, -pi},
+                                   {0.0, 1.0, 0.0},
+                                   {-0.0, 1.0, -0.0},
+                                   {1.0, 0.0, half_pi},
+                                   {-1.0, -0.0, -half_pi},
+                                   {1.0, -inf, pi},
+                                   {-1.0, -inf, -pi},
+                                   {1.0, inf, 0.0},
+                                   {-1.0, inf, -0.0},
+                                   {inf, 3.0, half_pi},
+                                   {inf, inf, pi / 4.0},
+                                   {-inf, -inf, -3.0 * pi / 4.0},
+                                   {inf, -inf, 2.356194490192345}};
   for (const auto& c : atan2_cases)
     EXPECT_TRUE(same(ff::det::atan2(c[0], c[1]), c[2])) << "atan2(" << c[0] << ", " << c[1] << ")";
   EXPECT_TRUE(std::isnan(ff::det::atan2(nan, 1.0)));

@@ -1,5 +1,6 @@
-// Sun and Moon positions (sim/ephemeris.hpp): ERFA against Meeus's worked examples, the
-// Chebyshev cache against direct ERFA calls, and the cache's determinism.
+// Sun and Moon positions (sim/ephemeris.hpp, sim/solar_system_series.hpp): the series against
+// Meeus's worked examples and against ERFA (eraEpv00, eraMoon98: the oracle) over 1900-2100,
+// the Chebyshev cache against direct evaluations of the series, and the cache's determinism.
 #include "sim/ephemeris.hpp"
 
 #include <erfa.h>
@@ -121,11 +122,11 @@ bool sun_matches(const Ecliptic& sun, const SunReference& reference) {
          std::abs(sun.distance_km / ff::units::au_km - reference.distance_au) <= sun_distance_tolerance_au;
 }
 
-// The Meeus examples are checked through both paths: the direct ERFA call, and the cache of
+// The Meeus examples are checked through both paths: the direct series, and the cache of
 // an ephemeris whose epoch is the example's instant (t = 0).
 std::vector<Ecliptic> both_paths(Body body, double jde) {
   const Epoch date{jde, 0.0};
-  return {ecliptic_of_date(ff::geocentric_position_erfa(body, date), jde),
+  return {ecliptic_of_date(ff::geocentric_position(body, date), jde),
           ecliptic_of_date(ChebyshevEphemeris(body, date).position(0.0), jde)};
 }
 
@@ -198,8 +199,8 @@ double max_cache_error_km(const ChebyshevEphemeris& ephemeris, const std::vector
   return worst_km;
 }
 
-auto direct_erfa(Body body) {
-  return [body](double t_tu) { return ff::geocentric_position_erfa(body, ff::epoch_plus_tu(epoch_2015, t_tu)); };
+auto direct_series(Body body) {
+  return [body](double t_tu) { return ff::geocentric_position(body, ff::epoch_plus_tu(epoch_2015, t_tu)); };
 }
 
 // Interpolation bounds. The measured errors (7.0e-6 km Sun, 2.6e-7 km Moon) are the rounding
@@ -211,11 +212,11 @@ auto direct_erfa(Body body) {
 constexpr double sun_cache_bound_km = 2e-5;
 constexpr double moon_cache_bound_km = 1e-6;
 
-TEST(Ephemeris, CacheMatchesDirectErfaOverThreeYears) {
+TEST(Ephemeris, CacheMatchesDirectSeriesOverThreeYears) {
   for (Body body : {Body::sun, Body::moon}) {
     const ChebyshevEphemeris ephemeris(body, epoch_2015);
     const std::vector<double> times = sample_times(three_years_tu, ephemeris.piece_tu(), 3000);
-    const double error_km = max_cache_error_km(ephemeris, times, direct_erfa(body));
+    const double error_km = max_cache_error_km(ephemeris, times, direct_series(body));
     std::printf("%s: max cache error %.3e km over %zu times, 3 years\n", body == Body::sun ? "Sun" : "Moon", error_km,
                 times.size());
     EXPECT_LE(error_km, body == Body::sun ? sun_cache_bound_km : moon_cache_bound_km);
@@ -228,7 +229,7 @@ TEST(Ephemeris, CacheCheckRejectsPerturbedReference) {
   for (Body body : {Body::sun, Body::moon}) {
     const ChebyshevEphemeris ephemeris(body, epoch_2015);
     const std::vector<double> times = sample_times(three_years_tu, ephemeris.piece_tu(), 50);
-    const auto late = [body, one_ms_tu](double t_tu) { return direct_erfa(body)(t_tu + one_ms_tu); };
+    const auto late = [body, one_ms_tu](double t_tu) { return direct_series(body)(t_tu + one_ms_tu); };
     EXPECT_GT(max_cache_error_km(ephemeris, times, late), body == Body::sun ? sun_cache_bound_km : moon_cache_bound_km);
   }
 }
@@ -295,7 +296,7 @@ TEST(Ephemeris, NegativeTimesAndNonFiniteTimes) {
   // Before the epoch works like after it.
   const ChebyshevEphemeris sun(Body::sun, epoch_2015);
   const double t_tu = -ff::units::days_to_tu(100.3);
-  EXPECT_LE((sun.position(t_tu) - direct_erfa(Body::sun)(t_tu)).norm() * km_per_re, sun_cache_bound_km);
+  EXPECT_LE((sun.position(t_tu) - direct_series(Body::sun)(t_tu)).norm() * km_per_re, sun_cache_bound_km);
   EXPECT_TRUE(std::isnan(sun.position(std::nan("")).x()));
   EXPECT_TRUE(std::isnan(sun.position(INFINITY).x()));
 }
@@ -317,6 +318,57 @@ TEST(Ephemeris, PositionsAreGeocentricAndSane) {
     EXPECT_TRUE(sun_au > 0.983 && sun_au < 1.017) << day;
     EXPECT_TRUE(moon_km > 356000.0 && moon_km < 407000.0) << day;
   }
+}
+
+}  // namespace
+
+namespace {
+
+// ERFA, the oracle: the geocentric Sun (minus eraEpv00's heliocentric Earth) and eraMoon98's
+// Moon, R_E, at the TT date jd.
+Vec3 erfa_position(Body body, double jd) {
+  double pv[2][3], pvb[2][3];
+  if (body == Body::moon) eraMoon98(jd, 0.0, pv);
+  else eraEpv00(jd, 0.0, pv, pvb);
+  const double sign = body == Body::moon ? 1.0 : -1.0;
+  return sign * Vec3(pv[0][0], pv[0][1], pv[0][2]) * (ff::units::au_km / km_per_re);
+}
+
+// Largest distance (km) between the series and ERFA at `count` random dates of 1900-2100,
+// ERFA evaluated `lag_days` later (0 for the real check).
+double max_series_error_km(Body body, int count, double lag_days) {
+  std::mt19937_64 engine(2100);
+  std::uniform_real_distribution<double> jd(2415020.5, 2488069.5);  // 1900-01-01 .. 2100-01-01
+  double worst = 0.0;
+  for (int k = 0; k < count; ++k) {
+    const double date = jd(engine);
+    const Vec3 ours = ff::geocentric_position(body, Epoch{date, 0.0});
+    worst = std::max(worst, (ours - erfa_position(body, date + lag_days)).norm() * km_per_re);
+  }
+  return worst;
+}
+
+// Bounds: the Sun keeps eraEpv00's 671 largest terms, those whose size over 1900-2100 is at least
+// 1e-8 au (1.5 km); the 652 left out add up to 2.7e-6 au (409 km) if all their phases lined
+// up, but they have independent phases: measured max 12 km at 4000 dates; the bound, 25 km,
+// is twice that, as large again as eraEpv00's own worst case against DE405 (11.2 km). The Moon
+// is eraMoon98's algorithm with other sin and cos (det_math.hpp, within 1 ulp of glibc's):
+// only rounding differs, measured ~1e-9 km; bound 1 m.
+constexpr double sun_series_bound_km = 25.0;
+constexpr double moon_series_bound_km = 1e-3;
+
+TEST(Ephemeris, SeriesMatchErfaFrom1900To2100) {
+  const double sun_km = max_series_error_km(Body::sun, 4000, 0.0);
+  const double moon_km = max_series_error_km(Body::moon, 4000, 0.0);
+  std::printf("series against ERFA, 1900-2100: Sun max %.3f km, Moon max %.3e km\n", sun_km, moon_km);
+  EXPECT_LE(sun_km, sun_series_bound_km);
+  EXPECT_LE(moon_km, moon_series_bound_km);
+}
+
+// Designed to fail: ERFA 30 s late (the Sun moves ~900 km relative to the Earth, the Moon ~30 km).
+TEST(Ephemeris, SeriesCheckRejectsLateReference) {
+  EXPECT_GT(max_series_error_km(Body::sun, 50, 30.0 / 86400.0), sun_series_bound_km);
+  EXPECT_GT(max_series_error_km(Body::moon, 50, 30.0 / 86400.0), moon_series_bound_km);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 // (MP4 of the pipeline = MP4 of the sequential loop), test_state_hash (replay hashes).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <map>
 #include <string>
 
@@ -50,6 +51,43 @@ void run_is_reproducible(const std::string& method) {
 
 TEST(Determinism, RunGivesTheSameBytesWithAndWithoutCheckpointsGaussJackson) { run_is_reproducible("gauss_jackson8"); }
 TEST(Determinism, RunGivesTheSameBytesWithAndWithoutCheckpointsDop853) { run_is_reproducible("dop853"); }
+
+// The paper's full model (36x36 field turning with the Earth, Sun, Moon) for 300 tu.
+std::string full_model_scenario(const std::string& epsilon) {
+  return "title = \"libm variants\"\n[model]\ngravity = \"harmonics\"\nfield = \"egm96_to36\"\ndegree = 36\n"
+         "order = 36\nearth_rotation = true\nthird_bodies = [\"sun\", \"moon\"]\nepoch = \"2015-01-01T00:00:00\"\n"
+         "[thrust]\nepsilon = " +
+         epsilon +
+         "\nthrusters = \"all\"\n[formation]\nsatellites = 2\na_km = 7000.0\ndelta_a_km = 1.0\ne = 0.01\n"
+         "i_deg = 30.0\n[run]\nduration_tu = 300\nsample_tu = 0.5\n";
+}
+
+std::string run_timeseries(const TempDir& dir, const std::string& name, const std::string& scenario_text,
+                           const char* glibc_tunables) {
+  write_text(dir / (name + ".toml"), scenario_text);
+  if (glibc_tunables != nullptr) setenv("GLIBC_TUNABLES", glibc_tunables, 1);
+  const ProcessResult r =
+      run_formflight("run " + quoted(dir / (name + ".toml")) + " --out '" + (dir / name).string() + "' --quiet");
+  unsetenv("GLIBC_TUNABLES");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return read_text(dir / name / "timeseries.csv");
+}
+
+// glibc picks FMA/AVX2 variants of sin, cos, exp, log, pow, atan2 by CPU feature; the tunable
+// below makes this process pick the generic ones, as a CPU without those features would. The
+// simulation uses none of them (sim/det_math.hpp), so the bytes must not move. Before it did,
+// this run differed from line 59 of timeseries.csv on an AVX-512 machine. On a CPU without
+// FMA and AVX2 both runs take the same variants and the test shows nothing (it still passes).
+TEST(Determinism, RunGivesTheSameBytesWhicheverLibmVariantsTheCpuSelects) {
+  TempDir dir;
+  const std::string reference = run_timeseries(dir, "native", full_model_scenario("1e-6"), nullptr);
+  EXPECT_GT(reference.size(), 50000u);
+  EXPECT_TRUE(reference == run_timeseries(dir, "generic", full_model_scenario("1e-6"),
+                                          "glibc.cpu.hwcaps=-AVX2,-FMA,-FMA4,-AVX512F"));
+  // Designed to fail: epsilon 1e-10 larger must give other bytes (one ulp, 2e-16, moves no printed
+  // digit in 300 tu).
+  EXPECT_FALSE(reference == run_timeseries(dir, "nudged", full_model_scenario("1.0000000001e-6"), nullptr));
+}
 
 TEST(Determinism, RenderGivesTheSameBytesWithAnyThreadingAndMatchesRun) {
   TempDir dir;

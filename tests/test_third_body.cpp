@@ -114,7 +114,7 @@ std::vector<Case> cases() {
   for (Body body : {Body::sun, Body::moon}) {
     const double gm = body == Body::sun ? ff::units::gm_sun : ff::units::gm_moon;
     for (double day : {0.0, 91.3, 200.7}) {
-      const Vec3 r_b = ff::geocentric_position_erfa(body, ff::epoch_plus_tu(epoch, ff::units::days_to_tu(day)));
+      const Vec3 r_b = ff::geocentric_position(body, ff::epoch_plus_tu(epoch, ff::units::days_to_tu(day)));
       const Vec3 along = r_b.normalized();
       const Vec3 across = along.cross(Vec3::UnitZ()).normalized();
       for (const Vec3& direction : {along, Vec3(-along), across, Vec3(along.cross(across))}) {
