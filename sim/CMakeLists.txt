@@ -9,7 +9,7 @@ target_link_libraries(formflight_sim PUBLIC Eigen3::Eigen PRIVATE PkgConfig::ERF
 # SLP vectorizer turns pairs like (a*b + c*d, a*d - c*b) into vfmaddsub/vfmsubadd even under
 # -ffp-contract=off, which gave the AVX-512 pair kernel other bits than the scalar path (the
 # EpsilonSweepGravity replay diverged on AVX-512 machines). The kernels are written with explicit
-# vectors, so they lose nothing without it. test_sim_determinism checks that no sim object holds
+# vectors, so they lose nothing without it. test_sim_objects checks that no sim object holds
 # a fused multiply-add instruction.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   file(GLOB FORMFLIGHT_SIM_SIMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_avx2.cpp

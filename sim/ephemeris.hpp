@@ -36,23 +36,23 @@ Vec3 geocentric_position(Body body, const Epoch& date_tt);
 // an epoch, for force evaluations (the Sun's eraEpv00 costs several 36x36 field evaluations).
 //
 // Time is cut into pieces [k h, (k+1) h) counted from the epoch; piece k is the Chebyshev
-// series of degree n - 1 through the ERFA positions at the n Chebyshev nodes of its interval:
+// series of degree n - 1 through the series' positions at the n Chebyshev nodes of its interval:
 //   Sun:  h = 2 days, n = 10;   Moon: h = 1 day, n = 12.
-// Interpolation error against direct ERFA calls, measured at 3018 random and piece-boundary
+// Interpolation error against direct evaluations, measured at 3018 random and piece-boundary
 // times over 3 years (tests/test_ephemeris.cpp, which asserts 2e-5 km and 1e-6 km):
 // max 7.0e-6 km for the Sun and 2.6e-7 km for the Moon. That is the rounding noise of the
-// ERFA functions themselves (third differences of their output at 1 s spacing show
-// ~4e-6 km and ~2e-7 km); the truncation error of these pieces is far smaller (with two
-// coefficients fewer the error is still at the noise level). It is ~1e-6 of ERFA's own
-// documented accuracy, so the interpolant is as good as ERFA.
-// Cost per call: ~30 ns when the piece is cached (against ~24 us and ~2 us for direct calls).
+// series themselves (their large angle arguments; ERFA's functions show the same, ~4e-6 km and
+// ~2e-7 km in third differences at 1 s spacing); the truncation error of these pieces is far
+// smaller (with two coefficients fewer the error is still at the noise level). It is ~1e-6 of
+// the series' documented accuracy, so the interpolant is as good as the series.
+// Cost per call: ~30 ns when the piece is cached (against ~150 us and ~10 us for direct calls).
 //
 // Cache: piece k lives in slot k mod 8 of a fixed array, so the last 8 consecutive pieces
 // are always at hand (an integrator that goes back a step never rebuilds). A piece is built
 // when first needed from its index alone (its nodes are fixed by k, h and the epoch), so a
 // value depends only on t and never on the order of evaluation: runs are bitwise
 // deterministic. Nothing is allocated on the heap, not even when a piece is built
-// (10 or 12 ERFA calls: ~0.25 ms for the Sun, ~25 us for the Moon).
+// (10 or 12 series evaluations: ~1.5 ms for the Sun, ~0.1 ms for the Moon).
 // Not safe for concurrent use of one object (the cache is mutable); give each simulation
 // thread its own.
 class ChebyshevEphemeris {
@@ -61,11 +61,11 @@ class ChebyshevEphemeris {
   static constexpr int slot_count = 8;
 
   // Throws std::invalid_argument unless the epoch lies in 1900-01-01..2100-12-31 TT, the
-  // range over which ERFA states the accuracy of eraEpv00.
+  // range over which ERFA states the accuracy of the series (eraEpv00).
   ChebyshevEphemeris(Body body, const Epoch& epoch);
 
   // Geocentric position (R_E, GCRS axes) at t_tu time units after the epoch. Any finite
-  // t_tu works; the accuracy is that of ERFA at the date epoch + t_tu. For non-finite t_tu,
+  // t_tu works; the accuracy is that of the series at the date epoch + t_tu. For non-finite t_tu,
   // or |t_tu| beyond 2^31 pieces, returns NaN components.
   Vec3 position(double t_tu) const;
 

@@ -34,8 +34,8 @@ std::string_view ThirdBodyGravity::name() const {
 std::string ThirdBodyGravity::description() const {
   std::string text = sun_ && moon_ ? "Sun and Moon" : (sun_ ? "Sun" : "Moon");
   text +=
-      " point-mass tides (direct minus indirect term, cancellation-free f(q) form) at ERFA "
-      "eraEpv00/eraMoon98 positions via Chebyshev pieces; relative error ~3 dr/r of the "
+      " point-mass tides (direct minus indirect term, cancellation-free f(q) form) at the "
+      "eraEpv00/eraMoon98 series' positions via Chebyshev pieces; relative error ~3 dr/r of the "
       "ephemeris: <2e-7 Sun, <3e-4 Moon";
   return text;
 }

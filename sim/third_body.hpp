@@ -29,7 +29,7 @@ struct ThirdBodySet {
 };
 
 // Sun and/or Moon as third bodies (point masses, GM from units.hpp), at geocentric positions
-// from ChebyshevEphemeris (ERFA eraEpv00 / eraMoon98, ephemeris.hpp) at the epoch + t_tu.
+// from ChebyshevEphemeris (the series of eraEpv00 / eraMoon98, ephemeris.hpp) at the epoch + t_tu.
 // Accuracy: the arithmetic is exact to a few ulps; the error is that of the ephemeris, which
 // enters the tidal acceleration as ~3 |dr_b|/|r_b| relative: at most ~2e-7 for the Sun
 // (11.2 km at 1 AU) and ~3e-4 for the Moon (31.7 km at 363000 km), worst cases over

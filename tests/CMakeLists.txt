@@ -7,8 +7,7 @@ pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 add_library(formflight_test_support INTERFACE)
 target_compile_definitions(formflight_test_support INTERFACE
   FORMFLIGHT_ASSET_DIR="${FORMFLIGHT_ASSET_DIR}"
-  FORMFLIGHT_BINARY="$<TARGET_FILE:formflight>"
-  FORMFLIGHT_SIM_LIBRARY="$<TARGET_FILE:formflight_sim>")
+  FORMFLIGHT_BINARY="$<TARGET_FILE:formflight>")
 target_link_libraries(formflight_test_support INTERFACE
   formflight_sim formflight_render formflight_app_core GTest::gtest GTest::gtest_main PkgConfig::GEOGRAPHICLIB PkgConfig::ERFA)
 
@@ -32,6 +31,7 @@ formflight_add_tests(${CMAKE_CURRENT_SOURCE_DIR}/long/test_*.cpp long 7200)
 # test_sim_objects reads the built library with nm and objdump: label "objects" as well, which the
 # sanitized pass (tools/ci_reliability.sh) skips, as its archive is another compiler's.
 set_tests_properties(test_sim_objects PROPERTIES LABELS "fast;objects")
+target_compile_definitions(test_sim_objects PRIVATE FORMFLIGHT_SIM_LIBRARY="$<TARGET_FILE:formflight_sim>")
 
 # The live mode's end-to-end tests: headless Chromium (label "browser"; packages chromium and
 # chromium-driver) and a window under Xvfb (label "window"; xvfb, xauth, xdotool). `tools/setup.sh
