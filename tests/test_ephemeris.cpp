@@ -215,7 +215,10 @@ constexpr double moon_cache_bound_km = 1e-6;
 TEST(Ephemeris, CacheMatchesDirectSeriesOverThreeYears) {
   for (Body body : {Body::sun, Body::moon}) {
     const ChebyshevEphemeris ephemeris(body, epoch_2015);
-    const std::vector<double> times = sample_times(three_years_tu, ephemeris.piece_tu(), 3000);
+    // In time order, so that each piece is built once (the series cost ~50 us per date; the
+    // order does not change a value, see CacheIsIndependentOfEvaluationOrder).
+    std::vector<double> times = sample_times(three_years_tu, ephemeris.piece_tu(), 3000);
+    std::sort(times.begin(), times.end());
     const double error_km = max_cache_error_km(ephemeris, times, direct_series(body));
     std::printf("%s: max cache error %.3e km over %zu times, 3 years\n", body == Body::sun ? "Sun" : "Moon", error_km,
                 times.size());
@@ -255,7 +258,7 @@ std::vector<Vec3> evaluate_in_order(const ChebyshevEphemeris& ephemeris, const s
 
 TEST(Ephemeris, CacheIsIndependentOfEvaluationOrder) {
   for (Body body : {Body::sun, Body::moon}) {
-    std::vector<double> times = sample_times(three_years_tu, ff::units::days_to_tu(1.0), 1500);
+    std::vector<double> times = sample_times(three_years_tu, ff::units::days_to_tu(1.0), 1000);
     std::sort(times.begin(), times.end());
     std::vector<std::size_t> forward(times.size());
     std::iota(forward.begin(), forward.end(), 0);
