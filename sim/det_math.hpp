@@ -25,7 +25,8 @@
 // infinities, pow's 24 special cases, exp overflow to inf and underflow to 0, log(0) = -inf,
 // log(x < 0) = NaN). errno and the floating-point exception flags are not set.
 //
-// Cost (bench/bench_det_math.cpp, docs/PERFORMANCE.md): a few times glibc's; the simulation
+// Cost (bench/bench_det_math.cpp, docs/PERFORMANCE.md): 4.5x glibc's for sin and cos, 7x for
+// atan, 20-25x for exp, log and pow (double-double work against glibc's tables); the simulation
 // calls them once per step (Earth rotation), per piece (ephemerides) or per setup (Kepler).
 namespace ff::det {
 

@@ -8,10 +8,10 @@
 // - Moon: Meeus's full lunar series (Astronomical Algorithms, 2nd ed., ch. 47), the algorithm
 //   of ERFA's eraMoon98, rotated to the GCRS. ERFA documents, against ELP/MPP02 over
 //   1950-2100, RMS errors of 2.9 arcsec and 6.1 km, worst case 18.3 arcsec and 31.7 km.
-// - Sun: minus the heliocentric position of the Earth from the 671 largest terms of eraEpv00's
+// - Sun: minus the heliocentric position of the Earth from the 1083 largest terms of eraEpv00's
 //   series (a simplified VSOP2000). ERFA documents, against JPL DE405 over 1900-2100,
 //   heliocentric position errors of 3.7 km RMS and 11.2 km worst case for the full series; the
-//   terms left out add at most 12 km (measured against eraEpv00). The BCRS axes of the series
+//   terms left out add at most 8.3 km (measured against eraEpv00). The BCRS axes of the series
 //   serve as GCRS axes: the two differ by relativistic terms of order 1e-8 (a fraction of a
 //   kilometre at 1 AU). The series takes TDB; we pass TT, which differs by under 1.7 ms
 //   (5 cm of Sun-Earth motion).
@@ -45,7 +45,7 @@ Vec3 geocentric_position(Body body, const Epoch& date_tt);
 // ~2e-7 km in third differences at 1 s spacing); the truncation error of these pieces is far
 // smaller (with two coefficients fewer the error is still at the noise level). It is ~1e-6 of
 // the series' documented accuracy, so the interpolant is as good as the series.
-// Cost per call: ~30 ns when the piece is cached (against ~150 us and ~10 us for direct calls).
+// Cost per call: ~30 ns when the piece is cached (against ~46 us and ~8 us for direct calls).
 //
 // Cache: piece k lives in slot k mod 8 of a fixed array, so the last 8 consecutive pieces
 // are always at hand (an integrator that goes back a step never rebuilds). A piece is built

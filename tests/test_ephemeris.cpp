@@ -104,17 +104,18 @@ constexpr double meeus_25a_jde = 2448908.5;
 constexpr SunReference meeus_25a{199.90988, 0.99766};
 
 // Example 25.a uses Meeus's low-accuracy method (the Earth on an unperturbed Kepler ellipse),
-// which he states to be accurate to 0.01 deg; that dominates the tolerance. ERFA's eraEpv00
-// (epv00.c, note 4: worst heliocentric error 11.2 km over 1900-2100 against DE405) adds
-// 11.2 km / 1 AU = 0.015 arcsec and 7.5e-8 AU; Meeus's rounding adds 5e-6 deg and 5e-6 AU.
+// which he states to be accurate to 0.01 deg; that dominates the tolerance. The series (eraEpv00's
+// worst heliocentric error 11.2 km over 1900-2100 against DE405, epv00.c note 4, plus at most
+// 25 km for the terms left out, SeriesMatchErfaFrom1900To2100) adds 36.2 km / 1 AU =
+// 0.05 arcsec and 2.4e-7 AU; Meeus's rounding adds 5e-6 deg and 5e-6 AU.
 // In R the unperturbed ellipse omits the Earth's monthly motion about the Earth-Moon
 // barycentre (4671 km = 3.1e-5 AU) and planetary terms of 1.6e-5 AU and less; we allow
 // 1e-4 AU for them.
 // (For the record: Meeus's higher-accuracy example 25.b for the same instant, from his
 // abridged VSOP87, gives 199.907372 deg and 0.99760775 AU; ERFA differs from it by
 // -0.32 arcsec and +7.9e-7 AU.)
-constexpr double sun_longitude_tolerance_rad = (0.01 + 5e-6) * ff::units::deg + 0.015 * arcsec_rad;
-constexpr double sun_distance_tolerance_au = 1e-4 + 5e-6 + 7.5e-8;
+constexpr double sun_longitude_tolerance_rad = (0.01 + 5e-6) * ff::units::deg + 0.05 * arcsec_rad;
+constexpr double sun_distance_tolerance_au = 1e-4 + 5e-6 + 2.4e-7;
 
 bool sun_matches(const Ecliptic& sun, const SunReference& reference) {
   const double longitude_difference = eraAnpm(sun.longitude_rad - reference.longitude_deg * ff::units::deg);
@@ -351,12 +352,12 @@ double max_series_error_km(Body body, int count, double lag_days) {
   return worst;
 }
 
-// Bounds: the Sun keeps eraEpv00's 671 largest terms, those whose size over 1900-2100 is at least
-// 1e-8 au (1.5 km); the 652 left out add up to 2.7e-6 au (409 km) if all their phases lined
-// up, but they have independent phases: measured max 12 km at 4000 dates; the bound, 25 km,
-// is twice that, as large again as eraEpv00's own worst case against DE405 (11.2 km). The Moon
+// Bounds: the Sun keeps eraEpv00's 1083 largest terms, those whose size over 1900-2100 is at
+// least 3e-9 au (0.45 km); the 240 left out add up to 4.2e-7 au (62 km) if all their phases lined
+// up, but their phases are independent: measured max 8.3 km at 4000 dates; the bound, 25 km, is
+// three times that, of the order of eraEpv00's own worst case against DE405 (11.2 km). The Moon
 // is eraMoon98's algorithm with other sin and cos (det_math.hpp, within 1 ulp of glibc's):
-// only rounding differs, measured ~1e-9 km; bound 1 m.
+// only rounding differs, measured 2.3e-10 km; bound 1 m.
 constexpr double sun_series_bound_km = 25.0;
 constexpr double moon_series_bound_km = 1e-3;
 
