@@ -75,8 +75,9 @@ std::string run_timeseries(const TempDir& dir, const std::string& name, const st
 
 // glibc picks FMA/AVX2 variants of sin, cos, exp, log, pow, atan2 by CPU feature; the tunable
 // below makes this process pick the generic ones, as a CPU without those features would. The
-// simulation uses none of them (sim/det_math.hpp), so the bytes must not move. Before it did,
-// this run differed from line 59 of timeseries.csv on an AVX-512 machine. On a CPU without
+// simulation uses none of them (sim/det_math.hpp), so the bytes must not move (with glibc's
+// functions in the simulation this run differs from line 59 of timeseries.csv on an AMD EPYC
+// with AVX-512 and glibc 2.36). On a CPU without
 // FMA and AVX2 both runs take the same variants and the test shows nothing (it still passes).
 TEST(Determinism, RunGivesTheSameBytesWhicheverLibmVariantsTheCpuSelects) {
   TempDir dir;
