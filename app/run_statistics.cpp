@@ -97,6 +97,7 @@ std::vector<PairSummary> RunStatistics::summarize() const {
     s.theta_period_tu = theta.period_tu;
     s.theta_amplitude_rad = theta.amplitude_rad;
     s.theta_mean_rad = theta.mean_rad;
+    s.theta_half_range_rad = theta.half_range_rad;
     s.theta_upward_crossings = theta.upward_crossings;
     s.etilde_mean = samples_ ? acc.etilde_sum / n : kNaN;
     s.etilde_min = samples_ ? acc.etilde_min : kNaN;

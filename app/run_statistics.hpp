@@ -28,7 +28,7 @@ void append_timeseries_row(std::string& out, const SampleDiagnostics& d);
 
 struct PairSummary {
   std::size_t k = 2;  // the pair (1, k), 1-based
-  double theta_period_tu, theta_period_analytic_tu, theta_amplitude_rad, theta_mean_rad;
+  double theta_period_tu, theta_period_analytic_tu, theta_amplitude_rad, theta_mean_rad, theta_half_range_rad;
   double etilde_mean, etilde_min, etilde_max;
   double distance_min_km, distance_max_km;
   double a_mean_km;

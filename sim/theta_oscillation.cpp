@@ -66,9 +66,12 @@ ThetaOscillation::Result ThetaOscillation::result() const {
   r.mean_rad = weighted / (averaged_t_tu_[n - 1] - averaged_t_tu_[0]);
 
   double amplitude = 0.0, first_crossing = 0.0, last_crossing = 0.0;
+  double highest = averaged_theta_rad_[0], lowest = averaged_theta_rad_[0];
   for (std::size_t i = 0; i < n; ++i) {
     const double d = averaged_theta_rad_[i] - r.mean_rad;
     amplitude = std::max(amplitude, std::abs(d));
+    highest = std::max(highest, averaged_theta_rad_[i]);
+    lowest = std::min(lowest, averaged_theta_rad_[i]);
     if (i == 0) continue;
     const double d_prev = averaged_theta_rad_[i - 1] - r.mean_rad;
     if (d_prev < 0.0 && d >= 0.0) {
@@ -80,6 +83,7 @@ ThetaOscillation::Result ThetaOscillation::result() const {
     }
   }
   r.amplitude_rad = amplitude;
+  r.half_range_rad = 0.5 * (highest - lowest);
   if (r.upward_crossings >= 2) r.period_tu = (last_crossing - first_crossing) / (r.upward_crossings - 1);
   return r;
 }

@@ -6,7 +6,10 @@
 //    and attributed to the centre of its window;
 //  * period_tu is the mean spacing of successive upward crossings of (averaged theta minus its
 //    mean), the crossings located by linear interpolation;
-//  * amplitude_rad is the largest |averaged theta minus its mean|.
+//  * amplitude_rad is the largest |averaged theta minus its mean|;
+//  * half_range_rad is half the range (max - min) of the averaged theta: the amplitude of the
+//    oscillation itself, free of the bias that a mean over a non-integer number of periods puts
+//    into amplitude_rad (the quantity the averaged theory predicts).
 #include <cstddef>
 #include <deque>
 #include <limits>
@@ -27,6 +30,7 @@ class ThetaOscillation {
     double period_tu = std::numeric_limits<double>::quiet_NaN();  // NaN: fewer than two upward crossings
     double amplitude_rad = std::numeric_limits<double>::quiet_NaN();
     double mean_rad = std::numeric_limits<double>::quiet_NaN();
+    double half_range_rad = std::numeric_limits<double>::quiet_NaN();
     int upward_crossings = 0;
     std::size_t averaged_samples = 0;
   };
