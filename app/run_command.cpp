@@ -21,6 +21,7 @@
 #include "app/run_statistics.hpp"
 #include "app/scenario.hpp"
 #include "app/scenario_setup.hpp"
+#include "app/scenario_theory.hpp"
 #include "sim/simulation.hpp"
 #include "sim/units.hpp"
 
@@ -53,7 +54,28 @@ void write_pair_fields(JsonWriter& json, const PairSummary& p) {
       .value("etilde_max", p.etilde_max)
       .value("distance_min_km", p.distance_min_km)
       .value("distance_max_km", p.distance_max_km)
-      .value("a_mean_km", p.a_mean_km);
+      .value("a_mean_km", p.a_mean_km)
+      .value("theta_half_range_rad", p.theta_half_range_rad)
+      .value("theta_period_analytic_valid", p.theta_period_analytic_valid)
+      .value("theta_period_analytic_reason", p.theta_period_analytic_reason)
+      .value("theta_period_predicted_tu", p.theta_period_predicted_tu)
+      .value("theta_amplitude_predicted_rad", p.theta_amplitude_predicted_rad)
+      .value("theta_prediction_valid", p.theta_prediction_valid)
+      .value("theta_prediction_reason", p.theta_prediction_reason);
+}
+
+// The pair statistics with the prediction from the initial states beside them.
+std::vector<PairSummary> pair_summaries(const RunStatistics& stats, const Scenario& scenario,
+                                        const FormationState& initial) {
+  std::vector<PairSummary> pairs = stats.summarize();
+  theory::ThetaPrediction prediction;
+  try {
+    prediction = predict_scenario_theta(scenario, initial);
+  } catch (const std::exception& e) {  // a non-elliptic start: no mean elements
+    prediction.reason = e.what();
+  }
+  attach_prediction(pairs, prediction);
+  return pairs;
 }
 
 std::string summary_json(const Scenario& scenario, const Simulation& sim, const std::string& status,
@@ -297,7 +319,7 @@ int run(const RunOptions& options) {
     // then the checkpoint goes (a kill in between resumes and writes the same files again).
     csv->write(block);
     csv->sync();
-    write_file_atomically(summary_path, summary_json(scenario, *sim, status, stats.summarize(), wall_now(),
+    write_file_atomically(summary_path, summary_json(scenario, *sim, status, pair_summaries(stats, scenario, setup.initial), wall_now(),
                                                      stats.samples(), stats.last_time_tu()));
     csv->commit();
     std::filesystem::remove(checkpoint_path, ec);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -86,6 +87,66 @@ void RunStatistics::add(const SampleDiagnostics& d) {
   }
 }
 
+void attach_prediction(std::vector<PairSummary>& pairs, const theory::ThetaPrediction& prediction) {
+  for (PairSummary& p : pairs) {
+    if (p.k != 2) {
+      p.theta_prediction_reason = "more than two satellites: the pair theory does not apply";
+      continue;
+    }
+    p.theta_prediction_valid = prediction.valid;
+    p.theta_prediction_reason = prediction.reason;
+    if (!prediction.valid) continue;
+    p.theta_period_predicted_tu = prediction.period_tu;
+    p.theta_amplitude_predicted_rad = prediction.amplitude_rad;
+  }
+}
+
+// The paper's harmonic prediction from the run's mean a and etilde: both thrusters of the pair give
+// the factor 6, one gives 3. Null where the pair theory does not apply; flagged, value kept, where the
+// measured amplitude is not small against etilde.
+void RunStatistics::analytic_period(PairSummary& s, double a_mean, std::size_t satellites, int thrusters) const {
+  s.theta_period_analytic_tu = kNaN;
+  s.theta_period_analytic_valid = false;
+  if (samples_ == 0) {
+    s.theta_period_analytic_reason = "no samples";
+    return;
+  }
+  if (satellites > 2) {
+    s.theta_period_analytic_reason = "more than two satellites: the pair theory does not apply";
+    return;
+  }
+  if (thrusters == 0 || thrust_.terms.empty()) {
+    s.theta_period_analytic_reason = "no thruster acts on the pair";
+    return;
+  }
+  if (!(s.etilde_mean >= theory::kMinimumEtilde)) {
+    s.theta_period_analytic_reason = "etilde below 1e-4: the first-order pair model does not hold";
+    return;
+  }
+  const double factor = thrusters == 2 ? theory::kBothThrustersFactor : theory::kOneThrusterFactor;
+  try {
+    s.theta_period_analytic_tu = theory::theta_period_tu(a_mean, s.etilde_mean, thrust_.terms, factor);
+  } catch (const std::domain_error&) {
+    s.theta_period_analytic_reason = "omega^2 <= 0: the averaged thrust does not restore theta";
+    return;
+  }
+  const double ratio = s.theta_half_range_rad / s.etilde_mean;
+  if (ratio > theory::kHarmonicAmplitudeRatio) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "theta amplitude %.3g etilde is not small against etilde: the harmonic period is only approximate "
+                  "(theta_period_predicted_tu includes the amplitude)",
+                  ratio);
+    s.theta_period_analytic_reason = text;
+    return;
+  }
+  if (!std::isfinite(ratio)) {
+    s.theta_period_analytic_reason = "no theta oscillation measured";
+    return;
+  }
+  s.theta_period_analytic_valid = true;
+}
+
 std::vector<PairSummary> RunStatistics::summarize() const {
   std::vector<PairSummary> out;
   const double n = static_cast<double>(samples_);
@@ -106,17 +167,8 @@ std::vector<PairSummary> RunStatistics::summarize() const {
     s.distance_max_km = samples_ ? units::re_to_km(acc.distance_max) : kNaN;
     const double a_mean = samples_ ? acc.a_sum / n : kNaN;
     s.a_mean_km = units::re_to_km(a_mean);
-    // The paper's harmonic prediction: both thrusters of the pair give the factor 6, one gives 3.
-    const int thrusters = static_cast<int>(has_thruster(thrust_, 0)) + static_cast<int>(has_thruster(thrust_, j + 1));
-    s.theta_period_analytic_tu = kNaN;
-    if (samples_ && thrusters > 0 && !thrust_.terms.empty() && s.etilde_mean > 0.0) {
-      const double factor = thrusters == 2 ? theory::kBothThrustersFactor : theory::kOneThrusterFactor;
-      try {
-        s.theta_period_analytic_tu = theory::theta_period_tu(a_mean, s.etilde_mean, thrust_.terms, factor);
-      } catch (const std::domain_error&) {
-        // No restoring force in the averaged theory (omega^2 <= 0): no predicted period.
-      }
-    }
+    analytic_period(s, a_mean, pairs_.size() + 1, static_cast<int>(has_thruster(thrust_, 0)) +
+                                                       static_cast<int>(has_thruster(thrust_, j + 1)));
     out.push_back(s);
   }
   return out;

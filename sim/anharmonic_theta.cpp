@@ -43,14 +43,23 @@ struct GaussLegendre {
   }
 };
 
+// V(t_a) - V(t_b), term by term from theory::scaled_mean_distance_power_difference.
+double potential_drop(const ThetaPotential& p, double t_a, double t_b) {
+  double sum = 0.0;
+  for (const PowerTerm& term : p.terms)
+    sum += term.coefficient * std::pow(p.a * p.etilde, term.power - 2.0) *
+           scaled_mean_distance_power_difference(term.power, t_a, t_b);
+  return p.thrusters_factor * sum;
+}
+
 // 4 Int_0^(pi/2) t_max cos(phi) / sqrt(2 (V(t_max) - V(t_max sin phi))) dphi with n nodes.
-double period_estimate(const ThetaPotential& p, double t_max, double v_max, int n) {
+double period_estimate(const ThetaPotential& p, double t_max, int n) {
   const GaussLegendre rule(n);
   const double half_width = 0.25 * units::pi;  // [0, pi/2] = pi/4 (x + 1)
   double sum = 0.0;
   for (int j = 0; j < n; ++j) {
     const double phi = half_width * (rule.x[j] + 1.0);
-    const double drop = v_max - theta_potential(p, t_max * std::sin(phi));
+    const double drop = potential_drop(p, t_max, t_max * std::sin(phi));
     if (!(drop > 0.0)) throw std::domain_error("theory: the potential is not increasing up to the amplitude");
     sum += rule.w[j] * t_max * std::cos(phi) / std::sqrt(2.0 * drop);
   }
@@ -90,14 +99,11 @@ double anharmonic_period_tu(const ThetaPotential& p, double t_max) {
   if (!(omega_squared > 0.0)) throw std::domain_error("theory: omega^2 <= 0, theta is not restored");
   if (!(std::isfinite(t_max) && t_max >= 0.0 && t_max < kCollisionAmplitudeRatio))
     throw std::invalid_argument("theory: the amplitude ratio t_max must be in [0, 2)");
-  // Below 1e-4 the factor differs from 1 by under 1e-9 (it falls like t_max^2), and the difference
-  // V(t_max) - V(t) would lose most digits to cancellation.
-  if (t_max < 1e-4) return units::two_pi / std::sqrt(omega_squared);
-  const double v_max = theta_potential(p, t_max);
-  double estimate = period_estimate(p, t_max, v_max, 32);
+  if (t_max == 0.0) return units::two_pi / std::sqrt(omega_squared);
+  double estimate = period_estimate(p, t_max, 32);
   for (int n = 64; n <= 1024; n *= 2) {
-    const double refined = period_estimate(p, t_max, v_max, n);
-    if (std::abs(refined - estimate) <= 1e-9 * std::abs(refined)) return refined;
+    const double refined = period_estimate(p, t_max, n);
+    if (std::abs(refined - estimate) <= 1e-12 * std::abs(refined)) return refined;
     estimate = refined;
   }
   throw std::domain_error("theory: the period quadrature did not converge (amplitude too close to 2 etilde)");

@@ -11,7 +11,9 @@
 // and V''(0) = omega^2 of the harmonic theory (theory::theta_omega_squared), so T -> 2 pi / omega as
 // t_max -> 0. The substitution t = t_max sin(phi) removes the endpoint singularity:
 //   T = 4 Int_0^(pi/2) t_max cos(phi) / sqrt(2 (V(t_max) - V(t_max sin phi))) dphi,
-// whose integrand is analytic on [0, pi/2]; Gauss-Legendre quadrature converges geometrically.
+// whose integrand is analytic on [0, pi/2]; Gauss-Legendre quadrature converges geometrically. The
+// difference V(t_max) - V(t) is one quadrature of the difference of the integrands, computed without
+// cancellation (theory::scaled_mean_distance_power_difference), so small amplitudes keep their digits.
 // At |t| = 2 the satellites collide once per orbit (sim/theory.hpp): V is not analytic there, so
 // amplitudes are accepted only below kCollisionAmplitudeRatio.
 // Pure functions: no I/O, no state.
@@ -48,8 +50,8 @@ double theta_potential(const ThetaPotential& p, double t);
 double theta_amplitude_ratio(const ThetaPotential& p, double t0, double t0_rate_per_tu);
 
 // T(t_max) in tu for 0 <= t_max < 2 (t_max = 0: the harmonic period 2 pi / omega). Gauss-Legendre
-// with 32, 64, ... nodes until two estimates agree to 1e-9 (relative; V(t_max) - V(t) is good to about
-// 1e-15 / t_max^2 of itself, so tighter agreement is not reachable at small t_max); throws std::domain_error when
+// with 32, 64, ... nodes until two estimates agree to 1e-12 (relative; V(t_max) - V(t) comes from one
+// quadrature of the difference, free of cancellation); throws std::domain_error when
 // omega^2 <= 0 or 1024 nodes do not converge.
 double anharmonic_period_tu(const ThetaPotential& p, double t_max);
 

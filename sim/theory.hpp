@@ -59,6 +59,9 @@ inline constexpr double kOneThrusterFactor = 3.0;
 // Throws std::invalid_argument for bad arguments, std::domain_error if the quadrature fails
 // (at |t| = 2, see above).
 double scaled_mean_distance_power(double n, double t);
+// F_n(t_a) - F_n(t_b) from one quadrature of the difference of the integrands, computed without
+// cancellation, so it keeps its relative accuracy when t_a and t_b are close. Same ranges.
+double scaled_mean_distance_power_difference(double n, double t_a, double t_b);
 // F_n''(t), the second t-derivative of the above, from the differentiated integrand. Same ranges.
 double scaled_mean_distance_power_d2(double n, double t);
 

@@ -151,7 +151,7 @@ ThetaPrediction predict_theta(const PairStart& s) {
   out.phase_w0_rad = std::atan2(-delta_e.dot(frame.y_along_track), delta_e.dot(frame.x_radial));
   const double t0 = out.theta0_rad / out.etilde;
   if (!(std::abs(t0) < kMaximumAmplitudeRatio))
-    return invalid(out, "the start is at |theta| >= 1.9 etilde, near the collision limit");
+    return invalid(out, "the start is at |theta| >= 1.95 etilde, near the collision limit");
 
   const ThetaPotential potential{out.a_mean, out.etilde, s.terms, out.thrusters_factor};
   const double omega_squared = theta_omega_squared(out.a_mean, out.etilde, s.terms, out.thrusters_factor);
@@ -172,7 +172,7 @@ ThetaPrediction predict_theta(const PairStart& s) {
   }
   out.amplitude_rad = out.amplitude_ratio * out.etilde;
   if (out.amplitude_ratio > kMaximumAmplitudeRatio)
-    return invalid(out, "amplitude above 1.9 etilde, near the collision limit");
+    return invalid(out, "amplitude above 1.95 etilde, near the collision limit");
   out.anharmonic_factor = anharmonic_period_factor(potential, out.amplitude_ratio);
   const double cos_i = std::cos(out.inclination_rad);
   out.j2_period_factor = 1.0 + (kJ2PeriodConstant + kJ2PeriodCos2 * cos_i * cos_i) * s.j2 / (out.a_mean * out.a_mean);

@@ -24,9 +24,13 @@ inline constexpr double kJ2PeriodCos2 = -2.74;
 // The pair model (theory.hpp) keeps only first order in the eccentricities: below this etilde the
 // neglected terms (e^2, delta_a / a, J2 (R_E/a)^2 e, all ~1e-5 in the paper's set-up) are not small.
 inline constexpr double kMinimumEtilde = 1e-4;
-// Above this t_max = theta_max / etilde the pair passes within a etilde (2 - t_max) = 0.1 a etilde once
-// per orbit; the first-order distance model and the averaging are not trusted there.
-inline constexpr double kMaximumAmplitudeRatio = 1.9;
+// Above this t_max = theta_max / etilde the pair passes within a etilde (2 - t_max) = 0.05 a etilde once
+// per orbit (7 km in the paper's set-up); the first-order distance model and the averaging are not
+// trusted there (the paper's one-thruster run, t_max = 1.94, is still predicted within 0.05 %).
+inline constexpr double kMaximumAmplitudeRatio = 1.95;
+// Up to this t_max the harmonic period of the paper is within 0.35 % of the anharmonic one
+// (R(0.5) = 0.99657 for R12 = eps Delta); above it the harmonic value is only approximate.
+inline constexpr double kHarmonicAmplitudeRatio = 0.5;
 // Averaging over the orbit needs a theta period much longer than the orbit.
 inline constexpr double kMinimumPeriodInOrbits = 20.0;
 

@@ -18,6 +18,7 @@ std::vector<GridCase> quick_cases() {
       {.name = "j2x2_i50_a6800", .j2_scale = 2.0, .a_km = 6800.0, .i_deg = 50.0},
       {.name = "j2_half_e_a8000_u45", .a_km = 8000.0, .delta_a_km = 0.5, .e = 0.005, .i_deg = 70.0, .argp_deg = 45.0},
       {.name = "j2_one_thruster_small", .delta_a_km = 0.3, .thrusters = "[2]"},
+      {.name = "j2_one_thruster_paper", .thrusters = "[2]"},
   };
 }
 
