@@ -58,6 +58,25 @@ TEST(RunCommand, WritesTheDocumentedColumnsAndFields) {
                           "\"theta_amplitude_rad\"", "\"etilde_mean\"", "\"etilde_min\"", "\"etilde_max\"",
                           "\"distance_min_km\"", "\"distance_max_km\"", "\"pairs\": [", "\"k\": 2", "\"k\": 3"})
     EXPECT_NE(summary.find(key), std::string::npos) << key << " missing in\n" << summary;
+  // Three satellites: neither the harmonic period nor the prediction applies (null, flag, reason).
+  for (const char* key : {"\"theta_period_analytic_tu\": null", "\"theta_period_analytic_valid\": false",
+                          "\"theta_period_predicted_tu\": null", "\"theta_prediction_valid\": false",
+                          "\"theta_prediction_reason\": \"more than two satellites", "\"theta_half_range_rad\""})
+    EXPECT_NE(summary.find(key), std::string::npos) << key << " missing in\n" << summary;
+}
+
+// A pair: the prediction sits beside the measurement; the harmonic period keeps its value.
+TEST(RunCommand, SummaryCarriesThePredictionForAPair) {
+  TempDir dir;
+  write_text(dir / "s.toml", scenario_text("j2", 20.0));
+  const auto r =
+      run_formflight("run '" + (dir / "s.toml").string() + "' --out '" + (dir / "out").string() + "' --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string summary = read_text(dir / "out" / "summary.json");
+  for (const char* key : {"\"theta_prediction_valid\": true", "\"theta_period_predicted_tu\": 6",
+                          "\"theta_amplitude_predicted_rad\": 0.0"})
+    EXPECT_NE(summary.find(key), std::string::npos) << key << " missing in\n" << summary;
+  EXPECT_EQ(summary.find("\"theta_period_analytic_tu\": null"), std::string::npos) << summary;
 }
 
 TEST(RunCommand, SameInputsGiveTheSameBytes) {

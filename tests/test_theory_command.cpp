@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -36,9 +37,10 @@ CommandResult run_theory(const std::string& args, bool want_stderr = false) {
   return result;
 }
 
-// Just enough JSON for this output: objects, arrays, strings without escapes, numbers.
+// Just enough JSON for this output: objects, arrays, strings without escapes, numbers, and the
+// literals true, false, null (kind kLiteral, the word in text).
 struct Json {
-  enum class Kind { kObject, kArray, kString, kNumber } kind = Kind::kNumber;
+  enum class Kind { kObject, kArray, kString, kNumber, kLiteral } kind = Kind::kNumber;
   double number = 0.0;
   std::string text;
   std::vector<std::string> keys;  // object member names, in order
@@ -123,6 +125,13 @@ class JsonParser {
       out.kind = Json::Kind::kString;
       return parse_string(out.text);
     }
+    for (const char* word : {"true", "false", "null"})
+      if (s_.compare(pos_, std::strlen(word), word) == 0) {
+        out.kind = Json::Kind::kLiteral;
+        out.text = word;
+        pos_ += std::strlen(word);
+        return true;
+      }
     out.kind = Json::Kind::kNumber;
     return parse_number(out.number);
   }
@@ -201,6 +210,72 @@ TEST(TheoryCommand, JsonWithPeriodForBothAndOneThruster) {
   EXPECT_NEAR(one_doc.find("theta_period_tu")->number / period_tu, std::sqrt(2.0), 1e-15);
   for (const char* key : {"a_km", "etilde", "epsilon", "power", "theta_angular_frequency_rad_per_tu"})
     EXPECT_NE(both_doc.find(key), nullptr) << key;
+  // The table's name of omega is in the JSON too, with the same value.
+  const Json* omega = both_doc.find("theta_angular_frequency_rad_per_tu");
+  ASSERT_NE(omega, nullptr);
+  EXPECT_TRUE(number_member_is(both_doc, "omega_rad_per_tu", omega->number));
+}
+
+// The amplitude options: --theta-amplitude-rad 0.02 (t_max = 1) gives the anharmonic factor 0.98553
+// (docs/THEORY.md); --delta-a-km gives the amplitude of the energy integral, whose period is the same
+// as the one --theta-amplitude-rad gives for that amplitude.
+TEST(TheoryCommand, AmplitudeOptionsAddTheAnharmonicPeriod) {
+  const std::string orbit = "--json --a-km 7000 --etilde 0.02 --epsilon 1e-6";
+  const Json by_amplitude = parse_or_fail(run_theory(orbit + " --theta-amplitude-rad 0.02").output);
+  ASSERT_NE(by_amplitude.find("anharmonic_factor"), nullptr);
+  EXPECT_NEAR(by_amplitude.find("anharmonic_factor")->number, 0.98553, 2e-5);
+  EXPECT_NEAR(by_amplitude.find("theta_period_anharmonic_tu")->number,
+              0.98553 * by_amplitude.find("theta_period_tu")->number, 0.02);
+  const Json by_drift = parse_or_fail(run_theory(orbit + " --delta-a-km 0.9592").output);
+  ASSERT_NE(by_drift.find("theta_amplitude_rad"), nullptr);
+  // The two-body paper run: the mean delta_a 0.9592 km gives t_max 1.0026 (measured half range 0.020055 rad).
+  EXPECT_NEAR(by_drift.find("theta_amplitude_rad")->number, 0.020055, 0.0002);
+}
+
+// Inputs that no Earth pair can have exit with 2 and say why.
+TEST(TheoryCommand, NonPhysicalInputsExitTwo) {
+  const char* bad[] = {
+      "--a-km 6000 --etilde 0.02 --epsilon 1e-6",     // inside the Earth
+      "--a-km 7000000 --etilde 0.02 --epsilon 1e-6",  // beyond the Moon (metres typed as km)
+      "--a-km 7000 --etilde 1.5 --epsilon 1e-6",      // an orbit through the Earth
+      "--a-km 7000 --etilde 0.2 --epsilon 1e-6",      // perigees: etilde < 0.178 at 7000 km
+      "--a-km 7000 --etilde 0.02 --epsilon 0.9",      // thrust above gravity
+      "--a-km 7000 --etilde 0.02 --epsilon 1e-6 --theta-amplitude-rad 0.04",  // at the collision
+      "--a-km 7000 --etilde 0.02 --epsilon 1e-6 --delta-a-km 100",
+      "--a-km 7000 --etilde 0.02 --epsilon 1e-6 --delta-a-km 1 --theta-amplitude-rad 0.01",
+      "--theta-amplitude-rad 0.01",  // needs the orbit
+  };
+  for (const char* args : bad) {
+    const CommandResult out = run_theory(args);
+    EXPECT_EQ(out.exit_code, ff::kExitBadInput) << args;
+    EXPECT_TRUE(out.output.empty()) << args;
+    EXPECT_FALSE(run_theory(args, true).output.empty()) << args << ": no message on stderr";
+  }
+  // Designed to fail: the same check passes a physical pair just inside the limits.
+  EXPECT_EQ(run_theory("--a-km 7000 --etilde 0.17 --epsilon 1e-6").exit_code, ff::kExitOk);
+  const std::string message = run_theory("--a-km 6000 --etilde 0.02 --epsilon 1e-6", true).output;
+  EXPECT_NE(message.find("inside the Earth"), std::string::npos) << message;
+}
+
+// theory SCENARIO: the prediction from the initial states, flagged where the theory does not apply.
+TEST(TheoryCommand, ScenarioPredictionWithValidityFlag) {
+  const std::string assets = FORMFLIGHT_ASSET_DIR;
+  const CommandResult pair = run_theory("--json '" + assets + "/scenarios/tandem_j2.toml'");
+  ASSERT_EQ(pair.exit_code, ff::kExitOk);
+  const Json doc = parse_or_fail(pair.output);
+  ASSERT_NE(doc.find("theta_prediction_valid"), nullptr);
+  EXPECT_EQ(doc.find("theta_prediction_valid")->text, "true");
+  // The paper's start: the mean a2 - a1 is 0.378 km (J2) above and 0.041 km (thrust) below the osculating.
+  EXPECT_NEAR(doc.find("delta_a_j2_offset_km")->number, 0.378, 0.001);
+  EXPECT_NEAR(doc.find("delta_a_thrust_offset_km")->number, -0.0408, 0.0005);
+  // The run measures 688.94 tu (docs/THEORY.md, grid case j2x1_i30): within 0.5 %.
+  EXPECT_NEAR(doc.find("theta_period_predicted_tu")->number / 688.94, 1.0, 0.005);
+  const Json triangle = parse_or_fail(run_theory("--json '" + assets + "/scenarios/triangle.toml'").output);
+  EXPECT_EQ(triangle.find("theta_prediction_valid")->text, "false");
+  EXPECT_EQ(triangle.find("theta_period_predicted_tu")->text, "null");
+  EXPECT_NE(triangle.find("theta_prediction_reason")->text.find("more than two"), std::string::npos);
+  EXPECT_EQ(run_theory("'" + assets + "/scenarios/missing.toml'").exit_code, ff::kExitBadInput);
+  EXPECT_EQ(run_theory("'" + assets + "/scenarios/tandem.toml' --a-km 7000").exit_code, ff::kExitBadInput);
 }
 
 TEST(TheoryCommand, OutputIsDeterministic) {
