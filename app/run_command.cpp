@@ -319,8 +319,9 @@ int run(const RunOptions& options) {
     // then the checkpoint goes (a kill in between resumes and writes the same files again).
     csv->write(block);
     csv->sync();
-    write_file_atomically(summary_path, summary_json(scenario, *sim, status, pair_summaries(stats, scenario, setup.initial), wall_now(),
-                                                     stats.samples(), stats.last_time_tu()));
+    write_file_atomically(
+        summary_path, summary_json(scenario, *sim, status, pair_summaries(stats, scenario, setup.initial), wall_now(),
+                                   stats.samples(), stats.last_time_tu()));
     csv->commit();
     std::filesystem::remove(checkpoint_path, ec);
     if (status != "ok") {

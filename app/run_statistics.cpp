@@ -167,8 +167,8 @@ std::vector<PairSummary> RunStatistics::summarize() const {
     s.distance_max_km = samples_ ? units::re_to_km(acc.distance_max) : kNaN;
     const double a_mean = samples_ ? acc.a_sum / n : kNaN;
     s.a_mean_km = units::re_to_km(a_mean);
-    analytic_period(s, a_mean, pairs_.size() + 1, static_cast<int>(has_thruster(thrust_, 0)) +
-                                                       static_cast<int>(has_thruster(thrust_, j + 1)));
+    analytic_period(s, a_mean, pairs_.size() + 1,
+                    static_cast<int>(has_thruster(thrust_, 0)) + static_cast<int>(has_thruster(thrust_, j + 1)));
     out.push_back(s);
   }
   return out;

@@ -33,8 +33,8 @@ theory::ThetaPrediction predict_scenario_theta(const Scenario& scenario, const F
   const auto has = [&](std::size_t k) {
     return thrust.has_thruster.empty() || (k < thrust.has_thruster.size() && thrust.has_thruster[k]);
   };
-  theory::PairStart start{initial.r[0], initial.v[0], initial.r[1], initial.v[1],
-                          model_j2(scenario.gravity), thrust.terms, has(0), has(1)};
+  theory::PairStart start{initial.r[0], initial.v[0], initial.r[1], initial.v[1], model_j2(scenario.gravity),
+                          thrust.terms, has(0),       has(1)};
   out = theory::predict_theta(start);
   if (!out.valid) return out;
   std::string notes;

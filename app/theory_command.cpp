@@ -87,8 +87,7 @@ std::string shown(double x) {
 constexpr double kMoonDistanceKm = 384400.0;
 
 std::string plausibility(const TheoryOptions& o) {
-  if (o.a_km <= units::earth_radius_km)
-    return "--a-km " + shown(o.a_km) + " is inside the Earth (R_E = 6378.137 km)";
+  if (o.a_km <= units::earth_radius_km) return "--a-km " + shown(o.a_km) + " is inside the Earth (R_E = 6378.137 km)";
   if (o.a_km > kMoonDistanceKm)
     return "--a-km " + shown(o.a_km) + " is beyond the Moon (384400 km): the pair is no longer an Earth formation";
   // Each orbit needs its perigee above the surface, e_k < 1 - R_E / a, and etilde <= e1 + e2.
@@ -117,8 +116,8 @@ std::string validate(const TheoryOptions& o) {
   const bool any = have_a || have_e || have_eps;
   if (any && !(have_a && have_e && have_eps)) return "--a-km, --etilde and --epsilon must be given together";
   const bool amplitude_given = o.delta_a_option->count() > 0 || o.amplitude_option->count() > 0;
-  if (!o.scenario_path.empty() && (any || amplitude_given || o.power_option->count() > 0 ||
-                                   o.thrusters_option->count() > 0))
+  if (!o.scenario_path.empty() &&
+      (any || amplitude_given || o.power_option->count() > 0 || o.thrusters_option->count() > 0))
     return "a scenario file takes no --a-km, --etilde, --epsilon, --power, --thrusters, --delta-a-km or "
            "--theta-amplitude-rad";
   if (!any && (o.power_option->count() > 0 || o.thrusters_option->count() > 0 || amplitude_given))
@@ -278,8 +277,8 @@ void add_theory_command(CLI::App& root, int& exit_code) {
   options->thrusters_option =
       sub->add_option("--thrusters", options->thrusters, "all: both satellites thrust (default); one: only one")
           ->check(CLI::IsMember({"all", "one"}));
-  options->delta_a_option = sub->add_option("--delta-a-km", options->delta_a_km,
-                                            "mean a2 - a1 in km at theta = 0: adds the amplitude and anharmonic period");
+  options->delta_a_option = sub->add_option(
+      "--delta-a-km", options->delta_a_km, "mean a2 - a1 in km at theta = 0: adds the amplitude and anharmonic period");
   options->amplitude_option = sub->add_option("--theta-amplitude-rad", options->theta_amplitude_rad,
                                               "theta amplitude in rad (< 2 etilde): adds the anharmonic period");
   sub->add_option("scenario", options->scenario_path,

@@ -99,7 +99,8 @@ double thrust_short_period_delta_a(const ThetaPotential& p, bool thruster_1, boo
   const double c0 = std::cos(w0), u0 = t0 + 2.0 * std::sin(w0);
   double r12_at_start = 0.0;
   for (const PowerTerm& term : p.terms)
-    r12_at_start += term.coefficient * std::pow(p.a * p.etilde, term.power) * std::pow(c0 * c0 + u0 * u0, 0.5 * term.power);
+    r12_at_start +=
+        term.coefficient * std::pow(p.a * p.etilde, term.power) * std::pow(c0 * c0 + u0 * u0, 0.5 * term.power);
   const double a2 = p.a * p.a;
   return 2.0 * a2 * (s1 + s2) * zero_mean_antiderivative(d_by_theta, w0) + (s2 - s1) * a2 * (r12_at_start - r12_mean);
 }
@@ -161,8 +162,7 @@ ThetaPrediction predict_theta(const PairStart& s) {
   if (out.harmonic_period_tu < kMinimumPeriodInOrbits * units::two_pi / n_mean)
     return invalid(out, "thrust too strong: the theta period is under 20 orbits, averaging does not hold");
 
-  out.delta_a_thrust_offset =
-      -thrust_short_period_delta_a(potential, s.thruster_1, s.thruster_2, t0, out.phase_w0_rad);
+  out.delta_a_thrust_offset = -thrust_short_period_delta_a(potential, s.thruster_1, s.thruster_2, t0, out.phase_w0_rad);
   out.delta_a_mean = out.delta_a_osculating + out.delta_a_j2_offset + out.delta_a_thrust_offset;
   out.theta_rate0_rad_per_tu = -1.5 * n_mean * out.delta_a_mean / out.a_mean;
   try {

@@ -235,11 +235,11 @@ TEST(TheoryCommand, AmplitudeOptionsAddTheAnharmonicPeriod) {
 // Inputs that no Earth pair can have exit with 2 and say why.
 TEST(TheoryCommand, NonPhysicalInputsExitTwo) {
   const char* bad[] = {
-      "--a-km 6000 --etilde 0.02 --epsilon 1e-6",     // inside the Earth
-      "--a-km 7000000 --etilde 0.02 --epsilon 1e-6",  // beyond the Moon (metres typed as km)
-      "--a-km 7000 --etilde 1.5 --epsilon 1e-6",      // an orbit through the Earth
-      "--a-km 7000 --etilde 0.2 --epsilon 1e-6",      // perigees: etilde < 0.178 at 7000 km
-      "--a-km 7000 --etilde 0.02 --epsilon 0.9",      // thrust above gravity
+      "--a-km 6000 --etilde 0.02 --epsilon 1e-6",                             // inside the Earth
+      "--a-km 7000000 --etilde 0.02 --epsilon 1e-6",                          // beyond the Moon (metres typed as km)
+      "--a-km 7000 --etilde 1.5 --epsilon 1e-6",                              // an orbit through the Earth
+      "--a-km 7000 --etilde 0.2 --epsilon 1e-6",                              // perigees: etilde < 0.178 at 7000 km
+      "--a-km 7000 --etilde 0.02 --epsilon 0.9",                              // thrust above gravity
       "--a-km 7000 --etilde 0.02 --epsilon 1e-6 --theta-amplitude-rad 0.04",  // at the collision
       "--a-km 7000 --etilde 0.02 --epsilon 1e-6 --delta-a-km 100",
       "--a-km 7000 --etilde 0.02 --epsilon 1e-6 --delta-a-km 1 --theta-amplitude-rad 0.01",

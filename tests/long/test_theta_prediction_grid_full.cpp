@@ -51,13 +51,12 @@ TEST_P(ThetaPredictionFullGrid, PeriodAndAmplitudeMatchTheRun) {
   EXPECT_LT(std::abs(r.amplitude_residual), 0.03) << c.name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Full, ThetaPredictionFullGrid, ::testing::ValuesIn(full_grid()),
-                         [](const auto& info) {
-                           std::string n = info.param.name;
-                           for (char& ch : n)
-                             if (ch == '.') ch = '_';
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(Full, ThetaPredictionFullGrid, ::testing::ValuesIn(full_grid()), [](const auto& info) {
+  std::string n = info.param.name;
+  for (char& ch : n)
+    if (ch == '.') ch = '_';
+  return n;
+});
 
 }  // namespace
 }  // namespace ff::test
