@@ -19,7 +19,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-SimulationSetup make_setup(const ExperimentSpec& spec) {
+SimulationSetup make_setup_of(const ExperimentSpec& spec) {
   SimulationSetup s;
   switch (spec.model) {
     case ForceModelKind::two_body: s.gravity.kind = GravityKind::point; break;
@@ -104,7 +104,7 @@ ExperimentResult run_experiment(const ExperimentSpec& spec, const std::function<
   const auto wall_start = std::chrono::steady_clock::now();
   if (!(spec.fine_sample_tu > 0.0) || !(spec.sample_tu >= spec.fine_sample_tu))
     throw std::invalid_argument("experiment " + spec.id + ": need 0 < fine_sample_tu <= sample_tu");
-  const SimulationSetup setup = make_setup(spec);
+  const SimulationSetup setup = make_setup_of(spec);
   Simulation sim(setup);
   ExperimentResult out;
   out.spec = spec;
@@ -231,6 +231,8 @@ ExperimentResult run_experiment(const ExperimentSpec& spec, const std::function<
   if (progress) progress(1.0);
   return out;
 }
+
+SimulationSetup experiment_setup(const ExperimentSpec& spec) { return make_setup_of(spec); }
 
 std::vector<ExperimentSpec> paper_experiments(bool quick) {
   // Full: the paper's 1e5 tu (2.6 years). Quick: 1e4 tu (3.4 months, about 14 theta periods),

@@ -10,6 +10,7 @@
 
 #include "app/run_statistics.hpp"
 #include "sim/model_config.hpp"
+#include "sim/simulation.hpp"
 
 namespace ff::paper {
 
@@ -71,5 +72,8 @@ ExperimentResult run_experiment(const ExperimentSpec& spec, const std::function<
 
 // The experiment list of `formflight paper` (quick: shorter spans, same experiments).
 std::vector<ExperimentSpec> paper_experiments(bool quick);
+
+// The simulation set-up of an experiment (forces, thrusters, the recipe's initial formation).
+SimulationSetup experiment_setup(const ExperimentSpec& spec);
 
 }  // namespace ff::paper

@@ -9,6 +9,8 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "app/paper_experiments.hpp"
+#include "app/scenario_theory.hpp"
 #include "sim/theory.hpp"
 #include "sim/units.hpp"
 
@@ -128,6 +130,21 @@ std::vector<Comparison> paper_comparisons(const std::vector<ExperimentResult>& r
     const PairSummary& p = r->pairs.front();
     rows.push_back(compare("theta period (tu), " + model_name(r->spec.model) + " vs analytic", "a few percent",
                            p.theta_period_analytic_tu, p.theta_period_tu, 0.05, true, few, basis_of(*r)));
+  }
+  // Beyond the paper: the prediction from the initial states (docs/THEORY.md), one row per model, with
+  // the paper's harmonic value beside it.
+  for (const ExperimentResult* r : {&two_body, &j2, &full, &one}) {
+    const PairSummary& p = r->pairs.front();
+    const theory::ThetaPrediction prediction = predict_setup_theta(experiment_setup(r->spec));
+    char harmonic[96];
+    std::snprintf(harmonic, sizeof harmonic, "harmonic %.1f tu (%+.1f %%)", p.theta_period_analytic_tu,
+                  100.0 * (p.theta_period_analytic_tu / p.theta_period_tu - 1.0));
+    rows.push_back(compare(
+        "theta period (tu), " + model_name(r->spec.model) + (r->spec.one_thruster ? ", one thruster" : "") +
+            ": prediction from the initial states vs run",
+        harmonic, p.theta_period_tu, prediction.valid ? prediction.period_tu : std::numeric_limits<double>::quiet_NaN(),
+        0.005, true, "docs/THEORY.md: mean elements, energy integral, anharmonic period; 0.5 % (grid: 0.04 %)",
+        basis_of(*r)));
   }
   rows.push_back(compare("theta period, 36x36 + Sun + Moon vs J2", "same within plotting precision (Fig. 2)",
                          pj2.theta_period_tu, pfull.theta_period_tu, 0.01, true,

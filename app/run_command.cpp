@@ -65,12 +65,11 @@ void write_pair_fields(JsonWriter& json, const PairSummary& p) {
 }
 
 // The pair statistics with the prediction from the initial states beside them.
-std::vector<PairSummary> pair_summaries(const RunStatistics& stats, const Scenario& scenario,
-                                        const FormationState& initial) {
+std::vector<PairSummary> pair_summaries(const RunStatistics& stats, const SimulationSetup& setup) {
   std::vector<PairSummary> pairs = stats.summarize();
   theory::ThetaPrediction prediction;
   try {
-    prediction = predict_scenario_theta(scenario, initial);
+    prediction = predict_setup_theta(setup);
   } catch (const std::exception& e) {  // a non-elliptic start: no mean elements
     prediction.reason = e.what();
   }
@@ -319,9 +318,8 @@ int run(const RunOptions& options) {
     // then the checkpoint goes (a kill in between resumes and writes the same files again).
     csv->write(block);
     csv->sync();
-    write_file_atomically(
-        summary_path, summary_json(scenario, *sim, status, pair_summaries(stats, scenario, setup.initial), wall_now(),
-                                   stats.samples(), stats.last_time_tu()));
+    write_file_atomically(summary_path, summary_json(scenario, *sim, status, pair_summaries(stats, setup), wall_now(),
+                                                     stats.samples(), stats.last_time_tu()));
     csv->commit();
     std::filesystem::remove(checkpoint_path, ec);
     if (status != "ok") {

@@ -22,26 +22,27 @@ double model_j2(const GravityConfig& gravity) {
   return 0.0;
 }
 
-theory::ThetaPrediction predict_scenario_theta(const Scenario& scenario, const FormationState& initial) {
+theory::ThetaPrediction predict_setup_theta(const SimulationSetup& setup) {
+  const FormationState& initial = setup.initial;
   theory::ThetaPrediction out;
   if (initial.size() != 2) {
     out.reason = initial.size() < 2 ? "one satellite: there is no pair"
                                     : "more than two satellites: the pair theory does not apply";
     return out;
   }
-  const ThrustConfig& thrust = scenario.thrust;
+  const ThrustConfig& thrust = setup.thrust;
   const auto has = [&](std::size_t k) {
     return thrust.has_thruster.empty() || (k < thrust.has_thruster.size() && thrust.has_thruster[k]);
   };
-  theory::PairStart start{initial.r[0], initial.v[0], initial.r[1], initial.v[1], model_j2(scenario.gravity),
+  theory::PairStart start{initial.r[0], initial.v[0], initial.r[1], initial.v[1], model_j2(setup.gravity),
                           thrust.terms, has(0),       has(1)};
   out = theory::predict_theta(start);
   if (!out.valid) return out;
   std::string notes;
   const auto note = [&notes](const char* text) { notes += (notes.empty() ? "" : "; ") + std::string(text); };
-  if (scenario.gravity.kind == GravityKind::harmonics && scenario.gravity.degree > 2)
+  if (setup.gravity.kind == GravityKind::harmonics && setup.gravity.degree > 2)
     note("only the field's J2 enters (higher harmonics neglected)");
-  if (scenario.gravity.sun || scenario.gravity.moon) note("Sun and Moon neglected");
+  if (setup.gravity.sun || setup.gravity.moon) note("Sun and Moon neglected");
   if (thrust.direction_noise > 0.0) note("thrust direction noise neglected");
   out.reason = notes;
   return out;

@@ -2,8 +2,8 @@
 // The averaged theory's view of a scenario: the pair (1, 2) at the start, the J2 of its gravity
 // model, its thrusters, and the predicted theta period and amplitude (sim/theta_prediction.hpp)
 // with the scenario-level validity rules (docs/THEORY.md, "Where it fails").
-#include "app/scenario.hpp"
-#include "sim/formation_state.hpp"
+#include "sim/model_config.hpp"
+#include "sim/simulation.hpp"
 #include "sim/theta_prediction.hpp"
 
 namespace ff {
@@ -12,9 +12,11 @@ namespace ff {
 // -sqrt(5) C20 (GM_field / GM_E) (R_field / R_E)^2 of the field file (harmonics, degree >= 2).
 double model_j2(const GravityConfig& gravity);
 
-// The prediction for the pair (1, 2) of `initial` (the scenario's initial formation). Not valid for
-// fewer or more than two satellites. When valid, `reason` names the approximations that the model
-// makes beyond the theory (harmonics above degree 2, Sun and Moon, direction noise), else it is empty.
-theory::ThetaPrediction predict_scenario_theta(const Scenario& scenario, const FormationState& initial);
+// The prediction for the pair (1, 2) of the set-up's initial formation (a scenario's, through
+// simulation_setup, or a paper experiment's). Not valid for fewer or more than two satellites. When
+// valid, `reason` names the approximations that the model makes beyond the theory (harmonics above
+// degree 2, Sun and Moon, direction noise), else it is empty. Throws std::domain_error for a start
+// off any ellipse.
+theory::ThetaPrediction predict_setup_theta(const SimulationSetup& setup);
 
 }  // namespace ff

@@ -250,7 +250,7 @@ int predict_scenario(const TheoryOptions& o) {
   try {
     const Scenario scenario = load_scenario(o.scenario_path, asset_directory());
     const SimulationSetup setup = simulation_setup(scenario);
-    const theory::ThetaPrediction prediction = predict_scenario_theta(scenario, setup.initial);
+    const theory::ThetaPrediction prediction = predict_setup_theta(setup);
     text = o.json ? theta_prediction_json(scenario, prediction) : theta_prediction_table(scenario, prediction);
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "%s\n", e.what());

@@ -79,7 +79,7 @@ inline GridResult run_grid_case(const GridCase& c) {
   GridResult out;
   const Scenario probe = grid_scenario(c, 1.0);
   const SimulationSetup probe_setup = simulation_setup(probe);
-  out.prediction = predict_scenario_theta(probe, probe_setup.initial);
+  out.prediction = predict_setup_theta(probe_setup);
   if (!out.prediction.valid) return out;
   const Scenario scenario = grid_scenario(c, std::ceil(c.periods * out.prediction.period_tu));
   const SimulationSetup setup = simulation_setup(scenario);
