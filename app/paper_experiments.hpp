@@ -26,7 +26,7 @@ struct ExperimentSpec {
   double duration_tu = 1e5;
   double sample_tu = 0.5;       // diagnostics (theta, e_k, etilde) every sample_tu
   double fine_sample_tu = 0.1;  // Hill-frame positions for the relative-orbit curves
-  std::string method;           // integrator; empty: ff::default_integrator(satellites)
+  std::string method;           // integrator; empty: ff::default_integrator
   double tolerance = 1e-12;
 };
 

@@ -51,6 +51,12 @@ void Progress::finish(const std::string& closing_text) {
   if (!closing_text.empty()) std::fprintf(stderr, "%s\n", closing_text.c_str());
 }
 
+void Progress::stop(double done, const std::string& closing_text) {
+  if (quiet_) return;
+  print(done, true);
+  if (!closing_text.empty()) std::fprintf(stderr, "%s\n", closing_text.c_str());
+}
+
 void Progress::print(double done, bool final_line) {
   const double fraction = total_ > 0 ? std::clamp(done / total_, 0.0, 1.0) : 1.0;
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();

@@ -12,6 +12,8 @@ class Progress {
   // done: amount of work done, in the same unit as total.
   void update(double done);
   void finish(const std::string& closing_text);
+  // The work ended early at `done` (a run stopped by an event): the last line shows that point.
+  void stop(double done, const std::string& closing_text);
 
  private:
   void print(double done, bool final_line);

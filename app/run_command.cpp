@@ -18,6 +18,7 @@
 #include "app/commands.hpp"
 #include "app/json_writer.hpp"
 #include "app/progress.hpp"
+#include "app/run_end.hpp"
 #include "app/run_statistics.hpp"
 #include "app/scenario.hpp"
 #include "app/scenario_setup.hpp"
@@ -56,7 +57,7 @@ void write_pair_fields(JsonWriter& json, const PairSummary& p) {
       .value("a_mean_km", p.a_mean_km);
 }
 
-std::string summary_json(const Scenario& scenario, const Simulation& sim, const std::string& status,
+std::string summary_json(const Scenario& scenario, const Simulation& sim, const RunEnd& end,
                          const std::vector<PairSummary>& pairs, double wall_seconds, std::size_t samples,
                          double t_end_tu) {
   JsonWriter json;
@@ -68,7 +69,9 @@ std::string summary_json(const Scenario& scenario, const Simulation& sim, const 
       .value("t_end_tu", t_end_tu)
       .value("sample_tu", scenario.run.sample_tu)
       .value("samples", static_cast<unsigned long long>(samples))
-      .value("status", status)
+      .value("status", end.status);
+  write_event_json(json, end);
+  json.value("min_separation_km", scenario.run.min_separation_km)
       .value("integrator", sim.integrator_name())
       .value("tolerance", scenario.integrator.tolerance)
       .value("forces", sim.forces().description())
@@ -264,15 +267,19 @@ int run(const RunOptions& options) {
       const double t = std::min(static_cast<double>(k) * sample, duration);
       const RunStatus sim_status = sim->advance_to(t);
       if (sim_status != RunStatus::ok) status = to_string(sim_status);
-      SampleDiagnostics d;
-      try {
-        d = diagnose(sim->state());
-      } catch (const std::domain_error&) {
-        status = "hyperbolic";  // a satellite left its elliptic orbit: elements are undefined
-        break;
+      // An event's state is at its own time, before t; a failure's last good state may be a
+      // sample already written: never a row twice, never one out of order.
+      if (stats.samples() == 0 || sim->state().t_tu > stats.last_time_tu()) {
+        SampleDiagnostics d;
+        try {
+          d = diagnose(sim->state());
+        } catch (const std::domain_error&) {
+          status = "hyperbolic";  // a satellite left its elliptic orbit: elements are undefined
+          break;
+        }
+        append_timeseries_row(block, d);
+        stats.add(d);
       }
-      append_timeseries_row(block, d);
-      stats.add(d);
       if (block.size() >= kCsvBlockBytes) {
         csv->write(block);
         block.clear();
@@ -297,14 +304,16 @@ int run(const RunOptions& options) {
     // then the checkpoint goes (a kill in between resumes and writes the same files again).
     csv->write(block);
     csv->sync();
-    write_file_atomically(summary_path, summary_json(scenario, *sim, status, stats.summarize(), wall_now(),
+    const RunEnd end = run_end(*sim, status);
+    write_file_atomically(summary_path, summary_json(scenario, *sim, end, stats.summarize(), wall_now(),
                                                      stats.samples(), stats.last_time_tu()));
     csv->commit();
     std::filesystem::remove(checkpoint_path, ec);
     if (status != "ok") {
-      progress.finish("");
-      std::fprintf(stderr, "run stopped at t = %.6f tu: %s (outputs hold the last good state)\n", stats.last_time_tu(),
-                   status.c_str());
+      progress.stop(end.t_tu, "");
+      std::fprintf(stderr, "run stopped at t = %.9f tu: %s (%s)\n", end.t_tu, describe(end).c_str(),
+                   sim->event() != nullptr ? "outputs end with the state at the event"
+                                           : "outputs hold the last good state");
       return kExitPhysicalEvent;
     }
     progress.finish(options.quiet ? "" : "wrote " + csv_path.string() + " and " + summary_path.string());
@@ -318,6 +327,14 @@ int run(const RunOptions& options) {
       std::filesystem::remove(ResumableFile::partial_path(csv_path), ignored);
       std::fprintf(stderr, "formflight run: %s\n", e.what());
     }
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    // An internal failure: no half-written output stays behind (a checkpoint, if any, is kept).
+    if (!checkpoint_on_disk) {
+      std::error_code ignored;
+      std::filesystem::remove(ResumableFile::partial_path(csv_path), ignored);
+    }
+    std::fprintf(stderr, "formflight run: %s\n", e.what());
     return kExitFailure;
   }
 }

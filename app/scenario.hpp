@@ -20,6 +20,9 @@ struct IntegratorConfig {
 struct RunConfig {
   double duration_tu = 3000.0;
   double sample_tu = 0.5;
+  // Two satellites closer than this end the run with a collision event; 0: no collision events.
+  double min_separation_km = kDefaultMinSeparationKm;
+  static constexpr double kDefaultMinSeparationKm = 0.1;
 };
 
 struct Scenario {

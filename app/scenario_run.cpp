@@ -1,5 +1,6 @@
 // [integrator] and [run].
 #include <algorithm>
+#include <cmath>
 
 #include "app/scenario_sections.hpp"
 #include "sim/integrator.hpp"
@@ -15,6 +16,9 @@ constexpr double kLoosestTolerance = 1e-3;
 // timeseries.csv of some 20 GB for two satellites (more would fill a disk, not answer a question).
 constexpr double kLongestDurationTu = 1e7;
 constexpr double kMostSamples = 1e8;
+// No integrator step is shorter than this (IntegratorOptions::min_step_tu): a run or a sampling
+// interval below it cannot be integrated at all, which is an input error, not a physical event.
+constexpr double kShortestIntervalTu = 1e-9;
 }  // namespace
 
 const toml::table& table_or_empty(const toml::table* table) {
@@ -28,7 +32,7 @@ IntegratorConfig read_integrator(const Source& source, const toml::table* table)
   const TableReader t(source, table_or_empty(table), "integrator", header_of(table), {"method", "tolerance"});
   IntegratorConfig c;
   const std::vector<std::string> names = integrator_names();
-  c.method = t.string("method").value_or("");  // empty: default_integrator(satellites)
+  c.method = t.string("method").value_or("");  // empty: default_integrator (chosen from the physics)
   if (!c.method.empty() && std::find(names.begin(), names.end(), c.method) == names.end()) {
     std::string valid;
     for (const std::string& name : names) valid += (valid.empty() ? "\"" : ", \"") + name + "\"";
@@ -43,7 +47,7 @@ IntegratorConfig read_integrator(const Source& source, const toml::table* table)
 
 RunConfig read_run(const Source& source, const toml::table* table) {
   const TableReader t(source, table_or_empty(table), "run", header_of(table),
-                      {"duration_tu", "duration_days", "sample_tu"});
+                      {"duration_tu", "duration_days", "sample_tu", "min_separation_km"});
   t.exclusive("duration_tu", "duration_days");
   RunConfig c;
   std::string_view duration_key = "duration_tu";
@@ -58,11 +62,15 @@ RunConfig read_run(const Source& source, const toml::table* table) {
     t.fail_header("missing required key run.duration_tu (or run.duration_days)");
   }
   if (!(c.duration_tu > 0.0)) t.fail(duration_key, "must be positive, got " + to_text(*t.number(duration_key)));
+  if (!(c.duration_tu >= kShortestIntervalTu))
+    t.fail(duration_key, "at least 1e-9 tu (the shortest integrator step), got " + to_text(*t.number(duration_key)));
   if (!(c.duration_tu <= kLongestDurationTu))
     t.fail(duration_key, "at most 1e7 tu (about 255 years), got " + to_text(*t.number(duration_key)));
   // A run shorter than the default interval is sampled once, at its end.
   c.sample_tu = t.number("sample_tu").value_or(std::min(c.sample_tu, c.duration_tu));
   if (!(c.sample_tu > 0.0)) t.fail("sample_tu", "must be positive, got " + to_text(c.sample_tu));
+  if (!(c.sample_tu >= kShortestIntervalTu))
+    t.fail("sample_tu", "at least 1e-9 tu (the shortest integrator step), got " + to_text(c.sample_tu));
   if (c.sample_tu > c.duration_tu) {
     t.fail("sample_tu", to_text(c.sample_tu) + " tu exceeds the run's duration " + to_text(c.duration_tu) + " tu");
   }
@@ -70,6 +78,9 @@ RunConfig read_run(const Source& source, const toml::table* table) {
     t.fail("sample_tu", to_text(c.sample_tu) + " tu gives " + to_text(c.duration_tu / c.sample_tu) +
                             " samples; at most 1e8 (take a larger sample_tu)");
   }
+  c.min_separation_km = t.number("min_separation_km").value_or(c.min_separation_km);
+  if (!(c.min_separation_km >= 0.0) || !std::isfinite(c.min_separation_km))
+    t.fail("min_separation_km", "must be >= 0 (0: no collision events), got " + to_text(c.min_separation_km));
   return c;
 }
 

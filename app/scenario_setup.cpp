@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 
+#include "sim/units.hpp"
+
 namespace ff {
 
 std::filesystem::path asset_directory() {
@@ -17,6 +19,7 @@ SimulationSetup simulation_setup(const Scenario& scenario) {
   setup.method = scenario.integrator.method;
   setup.options.tolerance = scenario.integrator.tolerance;
   setup.options.output_step_tu = scenario.run.sample_tu;
+  setup.events.min_separation = units::km_to_re(scenario.run.min_separation_km);
   return setup;
 }
 

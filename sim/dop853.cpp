@@ -65,6 +65,7 @@ void Dop853::restart(const FormationState& s) {
   h_last_ = 0.0;
   err_old_ = 1e-4;
   reject_ = fsal_pending_ = dense_ready_ = false;
+  event_.reset();
   status_ = check_state(s.r, s.v);
   if (status_ != RunStatus::ok) return;
   for (Vec3& d : dv_[0]) d.setZero();
@@ -171,7 +172,7 @@ RunStatus Dop853::take_step() {
 
     const double fac11 = std::pow(err, kExponent);
     if (err <= 1.0) {
-      const RunStatus state_status = check_state(r_new_, v_new_);
+      const RunStatus state_status = check_state(r_new_, v_new_, locator_ == nullptr);
       if (state_status != RunStatus::ok) return state_status;
       (*f_)(t_.plus(h), r_new_, acc_[kFsal]);
       if (!all_finite(acc_[kFsal])) return RunStatus::non_finite;
@@ -235,26 +236,14 @@ void Dop853::write_state(double t_tu, FormationState& out) const {
   out.v = v_;
 }
 
-RunStatus Dop853::advance_to(double t_tu, FormationState& out) {
-  if (!(t_tu >= last_request_tu_)) throw std::invalid_argument("dop853: advance_to needs non-decreasing times");
-  last_request_tu_ = t_tu;
-  if (status_ != RunStatus::ok) {
-    write_state(t_.value(), out);
-    return status_;
-  }
-  // Step until the solution covers t_tu. "Covered" compares with the rounded time, the one
-  // reported in out.t_tu, so that asking for a reported time returns that very state.
-  while (t_.value() < t_tu) {
-    const RunStatus status = take_step();
-    if (status != RunStatus::ok) {
-      status_ = status;
-      write_state(t_.value(), out);
-      return status;
-    }
-  }
+void Dop853::dense_state(double t_tu, FormationState& out) {
+  out.t_tu = t_tu;
+  out.r.resize(n_);
+  out.v.resize(n_);
   if (t_tu == t_.value()) {
-    write_state(t_tu, out);
-    return RunStatus::ok;
+    out.r = r_;
+    out.v = v_;
+    return;
   }
   const double behind_tu = t_.offset_of(t_tu);  // <= 0 (to rounding): t_tu lies in the last step
   if (!dense_ready_) prepare_dense_output();
@@ -265,13 +254,51 @@ RunStatus Dop853::advance_to(double t_tu, FormationState& out) {
     const Vec3 conpar = c[4][k] + s * (c[5][k] + s1 * (c[6][k] + s * c[7][k]));
     return Vec3(c[0][k] + s * (c[1][k] + s1 * (c[2][k] + s * (c[3][k] + s1 * conpar))));
   };
-  out.t_tu = t_tu;
-  out.r.resize(n_);
-  out.v.resize(n_);
   for (std::size_t k = 0; k < n_; ++k) {
     out.r[k] = evaluate(cont_r_, k);
     out.v[k] = evaluate(cont_v_, k);
   }
+}
+
+bool Dop853::locate_event() {
+  step_start_.t_tu = t_old_.value();
+  step_start_.r = r_old_;
+  step_start_.v = v_old_;
+  write_state(t_.value(), step_end_);
+  event_ = locator_->locate(step_start_, step_end_, [this](double t, FormationState& out) { dense_state(t, out); });
+  return event_.has_value();
+}
+
+RunStatus Dop853::advance_to(double t_tu, FormationState& out) {
+  if (!(t_tu >= last_request_tu_)) throw std::invalid_argument("dop853: advance_to needs non-decreasing times");
+  last_request_tu_ = t_tu;
+  if (status_ != RunStatus::ok) {
+    if (!event_) {
+      write_state(t_.value(), out);
+      return status_;
+    }
+    if (t_tu >= event_->event.t_tu) {
+      out = event_->state;
+      return status_;
+    }
+    dense_state(t_tu, out);  // before the event, inside its step
+    return RunStatus::ok;
+  }
+  // Step until the solution covers t_tu. "Covered" compares with the rounded time, the one
+  // reported in out.t_tu, so that asking for a reported time returns that very state.
+  while (t_.value() < t_tu) {
+    const RunStatus status = take_step();
+    if (status != RunStatus::ok) {
+      status_ = status;
+      write_state(t_.value(), out);
+      return status;
+    }
+    if (locator_ != nullptr && locate_event()) {
+      status_ = event_->event.status;
+      return advance_to(t_tu, out);  // the event's state, or the state before it
+    }
+  }
+  dense_state(t_tu, out);
   return RunStatus::ok;
 }
 
@@ -294,6 +321,7 @@ void Dop853::save(StateWriter& out) const {
   save_status(out, status_);
   out.u64(accepted_steps_);
   out.u64(rejected_steps_);
+  save_event(out, event_);
 }
 
 void Dop853::load(StateReader& in) {
@@ -313,6 +341,7 @@ void Dop853::load(StateReader& in) {
   status_ = load_status(in);
   accepted_steps_ = in.u64();
   rejected_steps_ = in.u64();
+  load_event(in, event_, n_);
 }
 
 }  // namespace ff

@@ -19,6 +19,7 @@
 //    second-order systems), so that the large, cancelling weights of the method multiply small
 //    numbers. This cuts the roundoff floor of the plain first-order form (a systematic energy
 //    drift of about 5e-16 per revolution) by a factor of 4.
+//  * Events (sim/event_locator.hpp): located on the continuous extension of each accepted step.
 //  * Time is a compensated sum (CompensatedTime), so it does not drift over 1e5 tu.
 // Accuracy: the global error is roughly proportional to the tolerance; measured numbers for
 // LEO orbits are in docs/PERFORMANCE.md.
@@ -61,6 +62,10 @@ class Dop853 final : public Integrator {
   double initial_step();
   void prepare_dense_output();
   void write_state(double t_tu, FormationState& out) const;
+  // The solution at t_tu inside the last accepted step (its end, or the continuous extension).
+  void dense_state(double t_tu, FormationState& out);
+  // Runs the locator over the last accepted step; true (and event_ set) when it found one.
+  bool locate_event();
 
   Acceleration* f_;
   IntegratorOptions options_;
@@ -73,6 +78,7 @@ class Dop853 final : public Integrator {
   std::vector<Vectors> dv_;               // dV_s for the 16 stages (relative to the step's base v)
   std::vector<Vectors> acc_;              // A_s for the 16 stages
   std::vector<Vectors> cont_r_, cont_v_;  // 8 coefficient vectors of the dense output each
+  FormationState step_start_, step_end_;  // the last step's end states, for the event locator
 
   CompensatedTime t_;
   CompensatedTime t_old_;      // start of the last accepted step

@@ -23,4 +23,16 @@ double ForceSum::variation_time_tu(double t_tu, std::span<const Vec3> r, std::sp
   return shortest;
 }
 
+double ForceSum::coupling_acceleration(std::span<const Vec3> r) const {
+  double largest = 0.0;
+  for (const auto& model : models_) largest = std::max(largest, model->coupling_acceleration(r));
+  return largest;
+}
+
+double coupling_ratio(const ForceModel& model, std::span<const Vec3> r) {
+  double farthest_squared = 0.0;
+  for (const Vec3& p : r) farthest_squared = std::max(farthest_squared, p.squaredNorm());
+  return model.coupling_acceleration(r) * farthest_squared;
+}
+
 }  // namespace ff

@@ -30,6 +30,9 @@ class ForceModel {
   virtual double variation_time_tu(double /*t_tu*/, std::span<const Vec3> /*r*/, std::span<const Vec3> /*v*/) const {
     return std::numeric_limits<double>::infinity();
   }
+  // The largest acceleration (GM_E / R_E^2) that one satellite's position causes on another at
+  // the positions r (thrusters); 0 for fields, which act on each satellite alone.
+  virtual double coupling_acceleration(std::span<const Vec3> /*r*/) const { return 0.0; }
 };
 
 // The sum of several models, evaluated in order (the order is fixed, so sums are bitwise reproducible).
@@ -41,9 +44,15 @@ class ForceSum final : public ForceModel {
   std::string description() const override;
   void add_acceleration(double t_tu, std::span<const Vec3> r, std::span<Vec3> a_tu2) const override;
   double variation_time_tu(double t_tu, std::span<const Vec3> r, std::span<const Vec3> v) const override;
+  double coupling_acceleration(std::span<const Vec3> r) const override;
 
  private:
   std::vector<std::unique_ptr<ForceModel>> models_;
 };
+
+// Coupling against gravity: model.coupling_acceleration(r) over the central attraction 1 / |r_k|^2
+// of the satellite farthest out (where gravity is weakest). The paper's thrust of 1e-6 g gives
+// about 1.2e-6 at a = 7000 km.
+double coupling_ratio(const ForceModel& model, std::span<const Vec3> r);
 
 }  // namespace ff

@@ -129,6 +129,7 @@ void GaussJackson8::restart(const FormationState& s) {
   last_request_tu_ = s.t_tu;
   newest_ = -1;
   bridging_ = false;
+  event_.reset();
   status_ = check_state(s.r, s.v);
   if (status_ != RunStatus::ok) return;
   double h = options_.initial_step_tu > 0.0 ? options_.initial_step_tu : automatic_step_tu(s, options_.tolerance);
@@ -256,7 +257,7 @@ RunStatus GaussJackson8::start_up() {
   }
   if (!converged) return RunStatus::step_collapse;
   for (int j = 1; j <= kHalf; ++j) {
-    const RunStatus status = check_state(r_[slot(j)], v_[slot(j)]);
+    const RunStatus status = check_state(r_[slot(j)], v_[slot(j)], locator_ == nullptr);
     if (status != RunStatus::ok) return status;
   }
   newest_ = kHalf;
@@ -309,7 +310,7 @@ RunStatus GaussJackson8::step() {
     for (int m = 0; m < kPoints; ++m) sum += c.velocity[0][m] * a_[slot(n - 7 + m)][k];
     scratch_.v[k] = h * (s1_next_[k] + (s1_next_lo_[k] + sum));
   }
-  const RunStatus status = check_state(r_trial_, scratch_.v);
+  const RunStatus status = check_state(r_trial_, scratch_.v, locator_ == nullptr);
   if (status != RunStatus::ok) return status;
   // Commit node n + 1 (slot(next) held node n-8, which is no longer needed).
   r_[slot(next)] = r_trial_;
@@ -366,7 +367,25 @@ void GaussJackson8::interpolate(std::int64_t j, double sigma, double t_tu, Forma
 }
 
 bool GaussJackson8::unresolved(const FormationState& s) const {
-  return f_->model().variation_time_tu(s.t_tu, s.r, s.v) < kResolvedSteps * h_;
+  return f_->model().variation_time_tu(s.t_tu, s.r, s.v) < kResolvedSteps * h_ ||
+         coupling_ratio(f_->model(), s.r) > kStrongCoupling;
+}
+
+void GaussJackson8::set_event_locator(const EventLocator* locator) {
+  locator_ = locator;
+  forward_starter_->set_event_locator(locator);
+  bridge_->set_event_locator(locator);
+}
+
+bool GaussJackson8::locate_grid_event(std::int64_t j) {
+  write_node(j - 1, step_start_);
+  write_node(j, step_end_);
+  event_ = locator_->locate(step_start_, step_end_, [this, j](double t, FormationState& out) {
+    if (t == node_time(j)) write_node(j, out);
+    else interpolate(j, (t - node_time(j)) / h_, t, out);
+  });
+  if (event_) status_ = event_->event.status;
+  return event_.has_value();
 }
 
 void GaussJackson8::begin_bridge(const FormationState& s) {
@@ -410,6 +429,7 @@ RunStatus GaussJackson8::advance_to(double t_tu, FormationState& out) {
     if (bridging_) {
       const bool covered = t_tu <= node_time(bridge_node_ + 1);
       status_ = advance_bridge(t_tu, out);
+      if (status_ != RunStatus::ok && bridge_->event() != nullptr) event_ = *bridge_->event();
       if (status_ != RunStatus::ok || covered || bridging_) return status_;
       continue;  // the grid restarted inside the bridge: go on with it
     }
@@ -419,6 +439,16 @@ RunStatus GaussJackson8::advance_to(double t_tu, FormationState& out) {
         continue;
       }
       status_ = start_up();
+      if (status_ != RunStatus::ok && forward_starter_->event() != nullptr) {
+        // An event inside the start-up window: DOP853 carries the solution to it node by node.
+        status_ = RunStatus::ok;
+        begin_bridge(start_);
+        continue;
+      }
+      if (status_ == RunStatus::ok && locator_ != nullptr) {
+        std::int64_t j = 1;  // the start-up window's intervals, in order
+        while (j <= kHalf && !locate_grid_event(j)) ++j;
+      }
       continue;
     }
     if (node_time(newest_) >= t_tu) break;
@@ -428,11 +458,19 @@ RunStatus GaussJackson8::advance_to(double t_tu, FormationState& out) {
       continue;
     }
     status_ = step();
+    if (status_ == RunStatus::ok && locator_ != nullptr) locate_grid_event(newest_);
   }
   if (status_ != RunStatus::ok) {
-    if (newest_ < 0) out = start_;
-    else write_node(newest_, out);
-    return status_;
+    if (event_ && (t_tu >= event_->event.t_tu || newest_ < 0)) {
+      out = event_->state;
+      return status_;
+    }
+    if (!event_) {
+      if (newest_ < 0) out = start_;
+      else write_node(newest_, out);
+      return status_;
+    }
+    // Before a located event, inside its grid interval: the grid's interpolant, as below.
   }
   // The node that ends the grid interval containing t_tu (t_{j-1} < t_tu <= t_j); j < newest_
   // only for times inside the start-up window (newest_ = 4, the window ends at node 4).
@@ -469,6 +507,7 @@ void GaussJackson8::save(StateWriter& out) const {
   out.f64(last_request_tu_);
   save_status(out, status_);
   out.u64(steps_);
+  save_event(out, event_);
 }
 
 void GaussJackson8::load(StateReader& in) {
@@ -497,6 +536,7 @@ void GaussJackson8::load(StateReader& in) {
   last_request_tu_ = in.f64();
   status_ = load_status(in);
   steps_ = in.u64();
+  load_event(in, event_, n_sat_);
 }
 
 }  // namespace ff

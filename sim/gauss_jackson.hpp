@@ -26,6 +26,8 @@
 // Output between nodes: the 9-node interpolating polynomial of f integrated twice from the
 // node that ends the interval (exact for polynomial f of degree 8), so that output never
 // touches the grid.
+// Events (sim/event_locator.hpp): located on that interpolant over each grid interval, on the
+// DOP853 dense output inside bridges; an event inside the start-up window is reached by a bridge.
 // Node times come from the node counter (t_start + q dt + i h, see above): no drift.
 // Failures (contract): non-finite
 // values or |r_k| < 1 -> non_finite / impact; h < min_step_tu, or a corrector (or start-up)
@@ -37,7 +39,8 @@
 // Built for smooth forces and near-circular orbits (calibrated for e <= 0.5): the fixed step
 // is set by perigee, so eccentric orbits cost more steps per revolution.
 // Forces the grid cannot resolve (ForceModel::variation_time_tu below kResolvedSteps steps: the
-// thrust direction turning within seconds as two satellites pass close) are bridged: from the
+// thrust direction turning within seconds as two satellites pass close) and strong coupling
+// (coupling_ratio above kStrongCoupling: thrust no longer small against gravity) are bridged: from the
 // last node, DOP853 at the start-up tolerance carries the solution node by node (outputs from its
 // dense output) until the forces have been resolvable for a whole start-up window and the node
 // is a sampling-lattice point, and the grid restarts there. Bridging depends only on the
@@ -70,6 +73,8 @@ class GaussJackson8 final : public Integrator {
   // The start-up integrators are not saved: every start-up restarts them from its own state.
   void save(StateWriter& out) const override;
   void load(StateReader& in) override;
+  // Also for the start-up and bridge DOP853s (the backward start-up runs in reversed time: none).
+  void set_event_locator(const EventLocator* locator) override;
   // How many times the grid handed over to DOP853 (see the header comment).
   std::uint64_t bridges() const { return bridges_; }
 
@@ -91,6 +96,8 @@ class GaussJackson8 final : public Integrator {
   void write_node(std::int64_t j, FormationState& out) const;
   void interpolate(std::int64_t j, double sigma, double t_tu, FormationState& out) const;
   bool unresolved(const FormationState& s) const;
+  // Runs the locator over the grid interval that ends at node j; true (event_ and status_ set) on an event.
+  bool locate_grid_event(std::int64_t j);
   void begin_bridge(const FormationState& s);
   RunStatus advance_bridge(double t_tu, FormationState& out);
 
@@ -135,6 +142,7 @@ class GaussJackson8 final : public Integrator {
   std::vector<Vec3> s1_, s2_, s1_lo_, s2_lo_;
   std::vector<Vec3> s1_next_, s2_next_, s1_next_lo_, s2_next_lo_, r_trial_, r_previous_;
   FormationState scratch_, reversed_start_;
+  FormationState step_start_, step_end_;  // a grid interval's end nodes, for the event locator
   // Bridging state: the DOP853 that carries the solution, the newest bridged node and its
   // state, and how many nodes in a row had resolvable forces.
   std::unique_ptr<Dop853> bridge_;

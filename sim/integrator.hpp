@@ -6,24 +6,29 @@
 //    t, then writes the state at exactly t (dense output, or a grid point). Asking for output
 //    never changes the step sequence, so the trajectory is the same whatever the sampling.
 //  * Times are derived from step counters or compensated sums, never from a drifting t += h.
-//  * Every accepted step is checked: a non-finite value, an impact (|r_k| < 1 R_E) or a step
-//    size below min_step_tu stops the integration with that status, and `out` then holds the
-//    last good state (at its own time, which may be earlier than t).
+//  * Every accepted step is checked: a non-finite value or a step size below min_step_tu stops
+//    the integration with that status, and `out` then holds the last good state (at its own
+//    time, which may be earlier than t). Physical events: with an EventLocator set
+//    (set_event_locator), impact, collision and escape are located inside the step by the dense
+//    output (sim/event_locator.hpp); advance_to(t) for t before the event still returns ok and
+//    the state at t, for t at or after it the event's status and the state at the event's time.
+//    Without a locator an impact is the end-of-step test |r_k| < 1 R_E, at the last good state.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "sim/acceleration.hpp"
+#include "sim/event_locator.hpp"
 #include "sim/formation_state.hpp"
+#include "sim/run_status.hpp"
 #include "sim/state_stream.hpp"
 
 namespace ff {
 
-enum class RunStatus { ok, impact, non_finite, step_collapse };
-std::string_view to_string(RunStatus status);
 
 struct IntegratorOptions {
   double tolerance = 1e-12;      // relative local error target (method-specific meaning, documented per method)
@@ -49,14 +54,27 @@ class Integrator {
   // StateFormatError for bytes that do not fit (truncated, another method or formation).
   virtual void save(StateWriter& out) const = 0;
   virtual void load(StateReader& in) = 0;
+  // Locates physical events from now on (null: none); the locator must outlive the integrator.
+  virtual void set_event_locator(const EventLocator* locator) { locator_ = locator; }
+  // The located event that stopped the integration; null while none has.
+  const LocatedEvent* event() const { return event_ ? &*event_ : nullptr; }
+
+ protected:
+  const EventLocator* locator_ = nullptr;
+  std::optional<LocatedEvent> event_;
 };
 
 // Methods known to make_integrator.
 std::vector<std::string> integrator_names();
-// The method used when a scenario names none: gauss_jackson8 for one or two satellites, dop853
-// for three or more, whose close passes make the motion chaotic, so that the result is only as
-// good as the integrator's accuracy floor (docs/PERFORMANCE.md, "Three satellites").
-std::string default_integrator(std::size_t satellites);
+// The method used when a scenario names none, chosen from the physics of the initial state
+// (docs/OUTPUTS.md, "Which integrator"): dop853 for three or more satellites, whose close passes
+// make the motion chaotic, so that the result is only as good as the integrator's accuracy floor
+// (docs/PERFORMANCE.md, "Three satellites"); dop853 when the coupling between the satellites is
+// strong (coupling_ratio above kStrongCoupling) or the satellites start so close that
+// the thrust turns within a few gauss_jackson8 steps; gauss_jackson8 otherwise.
+std::string default_integrator(const ForceModel& forces, const FormationState& initial, double tolerance);
+// Thrust against gravity above which gauss_jackson8 is not trusted (see default_integrator).
+inline constexpr double kStrongCoupling = 1e-3;
 // Throws std::invalid_argument for an unknown name.
 std::unique_ptr<Integrator> make_integrator(std::string_view method, Acceleration& f, const FormationState& initial,
                                             const IntegratorOptions& options);

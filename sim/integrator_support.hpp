@@ -49,7 +49,7 @@ class CompensatedTime {
 inline void save_status(StateWriter& out, RunStatus status) { out.u64(static_cast<std::uint64_t>(status)); }
 inline RunStatus load_status(StateReader& in) {
   const std::uint64_t x = in.u64();
-  if (x > static_cast<std::uint64_t>(RunStatus::step_collapse)) throw StateFormatError("checkpoint: bad run status");
+  if (x > static_cast<std::uint64_t>(RunStatus::hyperbolic)) throw StateFormatError("checkpoint: bad run status");
   return static_cast<RunStatus>(x);
 }
 
@@ -61,9 +61,11 @@ inline bool all_finite(std::span<const Vec3> values) {
 }
 
 // The contract's checks on an accepted state: non-finite first (a NaN position also fails
-// the impact test), then impact (|r_k| < 1 R_E for any satellite k).
-inline RunStatus check_state(std::span<const Vec3> r, std::span<const Vec3> v) {
+// the impact test), then, unless a locator finds impacts inside the steps (`impact` false),
+// impact (|r_k| < 1 R_E for any satellite k).
+inline RunStatus check_state(std::span<const Vec3> r, std::span<const Vec3> v, bool impact = true) {
   if (!all_finite(r) || !all_finite(v)) return RunStatus::non_finite;
+  if (!impact) return RunStatus::ok;
   for (const Vec3& p : r)
     if (p.squaredNorm() < 1.0) return RunStatus::impact;
   return RunStatus::ok;

@@ -12,9 +12,13 @@ Simulation::Simulation(const SimulationSetup& setup)
     : setup_(setup),
       forces_(build_forces(setup.gravity, setup.thrust, setup.initial.size())),
       acceleration_(*forces_),
-      integrator_(make_integrator(setup.method.empty() ? default_integrator(setup.initial.size()) : setup.method,
-                                  acceleration_, setup.initial, setup.options)),
-      state_(setup.initial) {}
+      locator_(setup.events),
+      integrator_(make_integrator(
+          setup.method.empty() ? default_integrator(*forces_, setup.initial, setup.options.tolerance) : setup.method,
+          acceleration_, setup.initial, setup.options)),
+      state_(setup.initial) {
+  integrator_->set_event_locator(&locator_);
+}
 
 RunStatus Simulation::advance_to(double t_tu) {
   if (status_ != RunStatus::ok) return status_;

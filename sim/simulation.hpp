@@ -20,16 +20,19 @@ struct SimulationSetup {
   GravityConfig gravity;
   ThrustConfig thrust;
   FormationState initial;
-  std::string method;  // empty: the default integrator
+  std::string method;  // empty: the default integrator (default_integrator)
   IntegratorOptions options;
+  EventSettings events;  // impact and escape always; collisions when events.min_separation > 0
 };
 
 class Simulation {
  public:
   explicit Simulation(const SimulationSetup& setup);
 
-  // Advances to exactly t_tu (>= the current time). On a physical event the state is the last
-  // good one and the status says which event; later calls return the same status.
+  // Advances to exactly t_tu (>= the current time). On a physical event (impact, collision,
+  // hyperbolic) located at or before t_tu the state is the one at the event's time and event()
+  // says what happened; on a failure (non_finite, step_collapse) the state is the last good one.
+  // Later calls return the same status.
   RunStatus advance_to(double t_tu);
   // Applies `change` at the current time (state().t_tu): rebuilds the force model with the new
   // parameters and restarts the integrator from the current state (Integrator::restart, which
@@ -45,6 +48,8 @@ class Simulation {
   const GravityConfig& gravity() const { return setup_.gravity; }
   const ThrustConfig& thrust() const { return setup_.thrust; }
   RunStatus status() const { return status_; }
+  // The located event that stopped the run; null while it runs or after a failure.
+  const LocatedEvent* event() const { return status_ == RunStatus::ok ? nullptr : integrator_->event(); }
   std::uint64_t force_evaluations() const { return acceleration_.evaluations(); }
   std::uint64_t steps() const { return integrator_->steps(); }
   const ForceModel& forces() const { return *forces_; }
@@ -60,6 +65,7 @@ class Simulation {
   SimulationSetup setup_;
   std::unique_ptr<ForceSum> forces_;
   Acceleration acceleration_;
+  EventLocator locator_;  // before integrator_, which points to it
   std::unique_ptr<Integrator> integrator_;
   FormationState state_;
   RunStatus status_ = RunStatus::ok;

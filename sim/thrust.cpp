@@ -248,4 +248,18 @@ double ThrustForce::variation_time_tu(double /*t_tu*/, std::span<const Vec3> r, 
   return shortest;
 }
 
+double ThrustForce::coupling_acceleration(std::span<const Vec3> r) const {
+  if (coupling_ == ThrustCoupling::mean_direction) return terms_.empty() ? 0.0 : std::abs(terms_.front().coefficient);
+  double largest = 0.0;
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    if (!has_thruster_[k]) continue;
+    for (std::size_t j = 0; j < r.size(); ++j) {
+      if (j == k) continue;
+      const double distance = (r[k] - r[j]).norm();
+      if (distance > kCoincidentDistance) largest = std::max(largest, std::abs(radial_factor(distance)) * distance);
+    }
+  }
+  return largest;
+}
+
 }  // namespace ff

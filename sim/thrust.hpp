@@ -66,6 +66,9 @@ class ThrustForce final : public ForceModel {
   // The thrust of satellite k turns as fast as the line to another satellite j does: over
   // |r_k - r_j| / |v_k - v_j|, the shortest over the pairs that involve a thruster.
   double variation_time_tu(double t_tu, std::span<const Vec3> r, std::span<const Vec3> v) const override;
+  // The largest thrust one pair causes: |sum_n n c_n Delta^(n-1)| over the pairs with a thruster
+  // (pairwise), |epsilon| (mean_direction). No noise factors: they change directions only.
+  double coupling_acceleration(std::span<const Vec3> r) const override;
 
   // R12 summed over all pairs (paper units, GM_E / R_E); the energy sum K - potential(r) is conserved
   // when every satellite thrusts with the pairwise coupling and no noise.

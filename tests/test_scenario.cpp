@@ -166,7 +166,7 @@ TEST(Scenario, DefaultsOfAMinimalFile) {
   EXPECT_EQ(s.formation.mean_anomaly_deg, 0.0);
   EXPECT_TRUE(s.overrides.empty());
 
-  EXPECT_EQ(s.integrator.method, "");  // chosen by default_integrator(satellites) when the run is built
+  EXPECT_EQ(s.integrator.method, "");  // chosen by default_integrator when the run is built
   EXPECT_EQ(s.integrator.tolerance, 1e-12);
   EXPECT_EQ(s.run.duration_tu, 3000.0);
   EXPECT_EQ(s.run.sample_tu, 0.5);
