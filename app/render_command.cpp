@@ -24,6 +24,7 @@
 #include "app/progress.hpp"
 #include "app/render_checkpoint.hpp"
 #include "app/render_pipeline.hpp"
+#include "app/run_end.hpp"
 #include "app/run_statistics.hpp"
 #include "app/scenario.hpp"
 #include "app/scenario_setup.hpp"
@@ -259,6 +260,7 @@ int render_animation(const RenderOptions& given) {
                              });
     std::unique_ptr<AtomicFile> timeseries;
     std::string rows;
+    std::optional<double> last_row_tu;
     if (!o.timeseries.empty()) {
       timeseries = std::make_unique<AtomicFile>(o.timeseries);
       rows = timeseries_header(setup.initial.size());
@@ -278,9 +280,11 @@ int render_animation(const RenderOptions& given) {
       });
     }
     pipeline.set_frame_done([&](const Snapshot& snapshot, long long drawn) {
-      if (timeseries) {
+      // The final snapshot of a failure may repeat an earlier time: never a row twice.
+      if (timeseries && (!last_row_tu || snapshot.t_tu > *last_row_tu)) {
         const FormationState state{snapshot.t_tu, snapshot.r, snapshot.v};
         append_timeseries_row(rows, diagnose(state));
+        last_row_tu = snapshot.t_tu;
       }
       progress.update(static_cast<double>(drawn));
     });
@@ -295,8 +299,9 @@ int render_animation(const RenderOptions& given) {
     progress.finish(o.quiet ? "" : "wrote " + std::to_string(written) + " frames to " + out.string());
     if (o.stats) std::printf("%s\n", format_stats(pipeline.stats()).c_str());
     if (producer.status() != RunStatus::ok) {
-      std::fprintf(stderr, "the simulation stopped: %s (the animation ends at the last good state)\n",
-                   std::string(to_string(producer.status())).c_str());
+      const RunEnd end = producer.end();
+      std::fprintf(stderr, "the simulation stopped at t = %.9f tu: %s (the animation ends %s)\n", end.t_tu,
+                   describe(end).c_str(), end.located ? "at the event" : "at the last good state");
       return kExitPhysicalEvent;
     }
     return kExitOk;

@@ -125,7 +125,7 @@ bool RenderPipeline::advance_to_frame(Snapshot& frame) {
       renderer_.push(*snapshot);
     }
     const long long k = stats_.snapshots++;
-    if (options_.is_frame ? options_.is_frame(k) : k % options_.snapshots_per_frame == 0) {
+    if (snapshot->final_state || (options_.is_frame ? options_.is_frame(k) : k % options_.snapshots_per_frame == 0)) {
       frame = std::move(*snapshot);
       return true;
     }

@@ -312,7 +312,7 @@ int run(const RunOptions& options) {
     if (status != "ok") {
       progress.stop(end.t_tu, "");
       std::fprintf(stderr, "run stopped at t = %.9f tu: %s (%s)\n", end.t_tu, describe(end).c_str(),
-                   sim->event() != nullptr ? "outputs end with the state at the event"
+                   end.located ? "outputs end with the state at the event"
                                            : "outputs hold the last good state");
       return kExitPhysicalEvent;
     }

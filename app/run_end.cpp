@@ -13,6 +13,7 @@ RunEnd run_end(const Simulation& sim, const std::string& status) {
   if (const LocatedEvent* located = sim.event()) {
     const Event& e = located->event;
     end.t_tu = e.t_tu;
+    end.located = true;
     if (e.satellite >= 0) end.satellites.push_back(e.satellite + 1);
     if (e.other >= 0) end.satellites.push_back(e.other + 1);
     if (e.status == RunStatus::collision) end.distance_km = e.distance * units::earth_radius_km;

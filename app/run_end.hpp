@@ -15,6 +15,7 @@ struct RunEnd {
   double t_tu = 0.0;              // where the run stopped (the event's time for a located event)
   std::vector<int> satellites;    // 1-based: the satellite that hit or escaped, the pair that collided
   std::optional<double> distance_km;  // collision: the pair's distance at the event
+  bool located = false;               // a located event: the outputs end with the state at it
 };
 
 // The end of `sim` as it stands, with `status` the run's status ("hyperbolic" from the diagnostics

@@ -127,6 +127,7 @@ void SnapshotProducer::run_lattice() {
     if (status == RunStatus::ok)
       for (const ParameterChange& change : changes) sim_.apply(change);
     Snapshot s = simulation_snapshot(sim_);
+    s.final_state = status != RunStatus::ok;
     s.earth_angle_rad = earth.angle_rad(s.t_tu);
     s.sun_direction = sun.position(s.t_tu).normalized();
     std::unique_lock lock(mutex_);
@@ -136,6 +137,7 @@ void SnapshotProducer::run_lattice() {
     evaluations_ = sim_.force_evaluations();
     if (status != RunStatus::ok) {
       status_ = status;
+      end_ = run_end(sim_, std::string(to_string(status)));
       return;
     }
     lock.unlock();
@@ -242,6 +244,11 @@ long long SnapshotProducer::submit_asap(ParameterChange change) {
   std::lock_guard lock(mutex_);
   scheduled_.emplace(passed_, std::move(change));
   return passed_;
+}
+
+RunEnd SnapshotProducer::end() const {
+  std::lock_guard lock(mutex_);
+  return end_;
 }
 
 RunStatus SnapshotProducer::status() const {

@@ -20,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/run_end.hpp"
 #include "sim/simulation.hpp"
 #include "sim/snapshot.hpp"
 
@@ -64,6 +65,8 @@ class SnapshotProducer {
   std::optional<Snapshot> next();
   // After next() returned nullopt: how the run ended, and the last good state.
   RunStatus status() const;
+  // How the simulation ended (status "ok" while it runs), with the located event if there is one.
+  RunEnd end() const;
   std::uint64_t force_evaluations() const;
 
   // Applies `change` at lattice index `index` (changes at one index apply in the order they were
@@ -118,6 +121,7 @@ class SnapshotProducer {
   std::exception_ptr error_;  // what stopped the simulation thread, rethrown by next()
   bool done_ = false, stop_ = false;
   RunStatus status_ = RunStatus::ok;
+  RunEnd end_;
   std::uint64_t evaluations_ = 0;
   std::thread thread_;
 };

@@ -157,6 +157,23 @@ std::optional<LocatedEvent> EventLocator::locate(const FormationState& s0, const
   return earliest;
 }
 
+std::optional<LocatedEvent> EventLocator::check(const FormationState& s) const {
+  std::vector<Candidate> candidates;
+  for (std::size_t k = 0; k < s.size(); ++k) candidates.push_back({RunStatus::impact, static_cast<int>(k), -1});
+  if (settings_.min_separation > 0.0)
+    for (std::size_t j = 0; j < s.size(); ++j)
+      for (std::size_t k = j + 1; k < s.size(); ++k)
+        candidates.push_back({RunStatus::collision, static_cast<int>(j), static_cast<int>(k)});
+  for (std::size_t k = 0; k < s.size(); ++k) candidates.push_back({RunStatus::hyperbolic, static_cast<int>(k), -1});
+  for (const Candidate& c : candidates) {
+    if (g_of(c, s, min_separation_squared_) > 0.0) continue;
+    LocatedEvent e{{c.status, s.t_tu, c.satellite, c.other, 0.0}, s};
+    if (c.status == RunStatus::collision) e.event.distance = (s.r[c.satellite] - s.r[c.other]).norm();
+    return e;
+  }
+  return std::nullopt;
+}
+
 void save_event(StateWriter& out, const std::optional<LocatedEvent>& event) {
   out.flag(event.has_value());
   if (!event) return;

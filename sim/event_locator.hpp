@@ -63,6 +63,10 @@ class EventLocator {
   // s0 and s1 are the step's end states (no event at s0: it was checked with the step before).
   std::optional<LocatedEvent> locate(const FormationState& s0, const FormationState& s1,
                                      const StepSolution& dense) const;
+  // An event that holds already in `s` (a start below the surface, two satellites closer than
+  // the minimum separation, an orbit that is not elliptic), at s's time; the first in the order
+  // impact, collision, hyperbolic, by satellite.
+  std::optional<LocatedEvent> check(const FormationState& s) const;
 
  private:
   EventSettings settings_;

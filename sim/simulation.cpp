@@ -18,6 +18,8 @@ Simulation::Simulation(const SimulationSetup& setup)
           acceleration_, setup.initial, setup.options)),
       state_(setup.initial) {
   integrator_->set_event_locator(&locator_);
+  initial_event_ = locator_.check(state_);
+  if (initial_event_) status_ = initial_event_->event.status;
 }
 
 RunStatus Simulation::advance_to(double t_tu) {

@@ -32,7 +32,8 @@ class Simulation {
   // Advances to exactly t_tu (>= the current time). On a physical event (impact, collision,
   // hyperbolic) located at or before t_tu the state is the one at the event's time and event()
   // says what happened; on a failure (non_finite, step_collapse) the state is the last good one.
-  // Later calls return the same status.
+  // An event that holds in the initial state already ends the run at its start. Later calls
+  // return the same status.
   RunStatus advance_to(double t_tu);
   // Applies `change` at the current time (state().t_tu): rebuilds the force model with the new
   // parameters and restarts the integrator from the current state (Integrator::restart, which
@@ -49,7 +50,10 @@ class Simulation {
   const ThrustConfig& thrust() const { return setup_.thrust; }
   RunStatus status() const { return status_; }
   // The located event that stopped the run; null while it runs or after a failure.
-  const LocatedEvent* event() const { return status_ == RunStatus::ok ? nullptr : integrator_->event(); }
+  const LocatedEvent* event() const {
+    if (initial_event_) return &*initial_event_;
+    return status_ == RunStatus::ok ? nullptr : integrator_->event();
+  }
   std::uint64_t force_evaluations() const { return acceleration_.evaluations(); }
   std::uint64_t steps() const { return integrator_->steps(); }
   const ForceModel& forces() const { return *forces_; }
@@ -69,6 +73,7 @@ class Simulation {
   std::unique_ptr<Integrator> integrator_;
   FormationState state_;
   RunStatus status_ = RunStatus::ok;
+  std::optional<LocatedEvent> initial_event_;  // an event that held at the start (EventLocator::check)
 };
 
 }  // namespace ff

@@ -27,6 +27,9 @@ struct Snapshot {
   bool harmonics_available = false;  // the set-up has a gravity field file, so harmonics can be chosen
   double time_scale = 1.0;           // simulated seconds per wall second (display only)
   std::uint64_t force_evaluations = 0;
+  // The simulation stopped here (an event's state, or the last good one): the last snapshot,
+  // always shown as a frame so that an animation ends at the event.
+  bool final_state = false;
 };
 
 }  // namespace ff
