@@ -1,7 +1,7 @@
 #pragma once
 // Each subcommand of `formflight` registers itself on the root CLI11 app. Its callback
 // stores the process exit code: 0 success, 1 other failure (I/O), 2 bad input,
-// 3 a run stopped on a physical event.
+// 3 a run stopped on a physical event, 4 `run --check` found the answer not converged.
 #include <CLI/CLI.hpp>
 
 namespace ff {
@@ -10,6 +10,7 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitPhysicalEvent = 3;
+inline constexpr int kExitNotConverged = 4;  // run --check: the reruns moved beyond the stated bounds
 
 void add_run_command(CLI::App& root, int& exit_code);
 void add_theory_command(CLI::App& root, int& exit_code);

@@ -18,6 +18,7 @@
 #include "app/commands.hpp"
 #include "app/json_writer.hpp"
 #include "app/progress.hpp"
+#include "app/run_check.hpp"
 #include "app/run_end.hpp"
 #include "app/run_statistics.hpp"
 #include "app/scenario.hpp"
@@ -36,6 +37,7 @@ struct RunOptions {
   double checkpoint_every_s = 60.0;  // wall-clock seconds between checkpoints; 0: only on SIGINT/SIGTERM
   bool quiet = false;
   bool force = false;
+  bool check = false;
 };
 
 constexpr const char* kCheckpointName = "checkpoint.ffck";
@@ -183,6 +185,11 @@ int run(const RunOptions& options) {
     return kExitBadInput;
   }
 
+  if (options.check) {
+    if (resuming) return bad_input("--check does not resume");
+    scenario.path = scenario_path;
+    return run_check(scenario, out_dir, options.quiet, options.force);
+  }
   if (!resuming && !options.force &&
       (std::filesystem::exists(csv_path) || std::filesystem::exists(summary_path) ||
        std::filesystem::exists(checkpoint_path))) {
@@ -353,6 +360,9 @@ void add_run_command(CLI::App& root, int& exit_code) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", options->quiet, "no progress output");
   cmd->add_flag("--force", options->force, "overwrite existing outputs");
+  cmd->add_flag("--check", options->check,
+                "rerun at a 100 times tighter tolerance and with the other integrator; report how far theta, "
+                "etilde and the events moved (DIR/check.json; exit 4 when not converged)");
   cmd->callback([options, &exit_code] { exit_code = run(*options); });
 }
 
