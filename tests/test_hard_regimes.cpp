@@ -117,9 +117,7 @@ TEST_P(HardRegime, DefaultIntegratorAgreesWithTightDop853) {
 INSTANTIATE_TEST_SUITE_P(Cases, HardRegime, testing::ValuesIn(kCases),
                          [](const testing::TestParamInfo<HardCase>& info) { return std::string(info.param.name); });
 
-// Designed to fail: gauss_jackson8 forced on the strong-attraction case with the hand-over to
-// dop853 disabled is what the issue saw (an impact hundreds of tu late). That cannot be run any more;
-// instead the same check must reject a reference whose start is moved by 1 m.
+// Designed to fail: the same check must reject a reference whose start is moved by 1 m.
 TEST(HardRegimeCheck, FailingVariantRejectsAMovedStart) {
   const HardCase& c = kCases[1];
   const Outcome chosen = run(c.toml, "", 1e-12);
