@@ -171,7 +171,8 @@ void print_table(const std::vector<CheckRun>& runs, const std::vector<Comparison
                 number(r.tolerance).c_str(), (describe(r.end) + " @ " + number(r.end.t_tu)).c_str(),
                 number(r.period_tu).c_str(), number(r.amplitude_rad).c_str(), number(r.etilde_mean).c_str());
   std::printf("\nchange from the first run (relative; event time in tu):\n");
-  std::printf("%-10s %-12s %-12s %-12s %-12s %s\n", "run", "period", "amplitude", "etilde", "event_time", "within bounds");
+  std::printf("%-10s %-12s %-12s %-12s %-12s %s\n", "run", "period", "amplitude", "etilde", "event_time",
+              "within bounds");
   for (std::size_t i = 0; i < comparisons.size(); ++i) {
     const Comparison& c = comparisons[i];
     std::printf("%-10s %-12s %-12s %-12s %-12s %s\n", runs[i + 1].label.c_str(), number(c.period).c_str(),

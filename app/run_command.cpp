@@ -319,8 +319,7 @@ int run(const RunOptions& options) {
     if (status != "ok") {
       progress.stop(end.t_tu, "");
       std::fprintf(stderr, "run stopped at t = %.9f tu: %s (%s)\n", end.t_tu, describe(end).c_str(),
-                   end.located ? "outputs end with the state at the event"
-                                           : "outputs hold the last good state");
+                   end.located ? "outputs end with the state at the event" : "outputs hold the last good state");
       return kExitPhysicalEvent;
     }
     progress.finish(options.quiet ? "" : "wrote " + csv_path.string() + " and " + summary_path.string());

@@ -11,9 +11,9 @@
 namespace ff {
 
 struct RunEnd {
-  std::string status = "ok";      // summary.json's status
-  double t_tu = 0.0;              // where the run stopped (the event's time for a located event)
-  std::vector<int> satellites;    // 1-based: the satellite that hit or escaped, the pair that collided
+  std::string status = "ok";          // summary.json's status
+  double t_tu = 0.0;                  // where the run stopped (the event's time for a located event)
+  std::vector<int> satellites;        // 1-based: the satellite that hit or escaped, the pair that collided
   std::optional<double> distance_km;  // collision: the pair's distance at the event
   bool located = false;               // a located event: the outputs end with the state at it
 };

@@ -116,11 +116,12 @@ std::optional<LocatedEvent> EventLocator::locate(const FormationState& s0, const
       g_upper = g1;
     } else if (distance && dg_of(c, s0) < 0.0 && dg_of(c, s1) > 0.0) {
       const double threshold = c.status == RunStatus::impact ? 1.0 : settings_.min_separation;
-      const double bound = 0.5 * (distance_of(c, s0) + distance_of(c, s1) - 2.0 * std::max(speed_of(c, s0), speed_of(c, s1)) * h);
+      const double bound =
+          0.5 * (distance_of(c, s0) + distance_of(c, s1) - 2.0 * std::max(speed_of(c, s0), speed_of(c, s1)) * h);
       if (bound > threshold) return;
       // The minimum of the distance inside the step: the root of g' (negative before it).
-      const double t_min = illinois([&](double t) { return -dg_of(c, state_at(t)); }, t0, -dg_of(c, s0), t1,
-                                    -dg_of(c, s1), width);
+      const double t_min =
+          illinois([&](double t) { return -dg_of(c, state_at(t)); }, t0, -dg_of(c, s0), t1, -dg_of(c, s1), width);
       const double g_min = g_of(c, state_at(t_min), min_separation_squared_);
       if (g_min > 0.0) return;
       upper = t_min;
@@ -135,8 +136,8 @@ std::optional<LocatedEvent> EventLocator::locate(const FormationState& s0, const
       upper = limit;
       g_upper = g_limit;
     }
-    const double t_event =
-        illinois([&](double t) { return g_of(c, state_at(t), min_separation_squared_); }, t0, g0, upper, g_upper, width);
+    const double t_event = illinois([&](double t) { return g_of(c, state_at(t), min_separation_squared_); }, t0, g0,
+                                    upper, g_upper, width);
     if (earliest && t_event >= earliest->event.t_tu) return;
     LocatedEvent e;
     e.event.status = c.status;
@@ -152,7 +153,8 @@ std::optional<LocatedEvent> EventLocator::locate(const FormationState& s0, const
   for (std::size_t k = 0; k < n; ++k) consider({RunStatus::impact, static_cast<int>(k), -1});
   if (settings_.min_separation > 0.0)
     for (std::size_t j = 0; j < n; ++j)
-      for (std::size_t k = j + 1; k < n; ++k) consider({RunStatus::collision, static_cast<int>(j), static_cast<int>(k)});
+      for (std::size_t k = j + 1; k < n; ++k)
+        consider({RunStatus::collision, static_cast<int>(j), static_cast<int>(k)});
   for (std::size_t k = 0; k < n; ++k) consider({RunStatus::hyperbolic, static_cast<int>(k), -1});
   return earliest;
 }

@@ -29,7 +29,6 @@
 
 namespace ff {
 
-
 struct IntegratorOptions {
   double tolerance = 1e-12;      // relative local error target (method-specific meaning, documented per method)
   double initial_step_tu = 0.0;  // 0: chosen automatically

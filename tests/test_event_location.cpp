@@ -94,7 +94,7 @@ TEST_P(EventLocation, FailingVariantRejectsAPerturbedImpactTime) {
 // Two circular orbits of radius r, one equatorial, one inclined by i, both at the ascending node
 // at t = T: |r_1 - r_2| = 2 r sin(i/2) |sin(n (t - T))| (they meet again at each node).
 constexpr double kRadius = 1.2, kInclination = 1.0, kMeetTu = 2.0;  // before the meeting half a period later
-constexpr double kSeparation = 1.0 / units::earth_radius_km;  // 1 km
+constexpr double kSeparation = 1.0 / units::earth_radius_km;        // 1 km
 
 FormationState crossing_orbits(double phase_offset_rad) {
   const double n = std::pow(kRadius, -1.5);
@@ -112,7 +112,7 @@ TEST_P(EventLocation, CollisionAtTheClosedFormTimeWithBothSatellitesAndTheDistan
   const double n = std::pow(kRadius, -1.5);
   const double reference = kMeetTu - std::asin(kSeparation / (2.0 * kRadius * std::sin(kInclination / 2.0))) / n;
   EXPECT_TRUE(time_within(e.t_tu, reference)) << e.t_tu - reference;
-  EXPECT_NEAR(e.distance, kSeparation, 1e-12);  // 6 micrometres: the time tolerance times the closing speed
+  EXPECT_NEAR(e.distance, kSeparation, 1e-12);          // 6 micrometres: the time tolerance times the closing speed
   EXPECT_FALSE(time_within(e.t_tu, reference + 1e-8));  // designed to fail: a perturbed reference
 }
 
@@ -130,7 +130,8 @@ TEST_P(EventLocation, GrazingPassInsideOneStepIsFound) {
     const KeplerElements b{kRadius, 0.0, kInclination, 0.0, 0.0, -n * kMeetTu + offset};
     return (kepler_after(a, t).r - kepler_after(b, t).r).norm();
   };
-  double lo = kMeetTu - 1.0, hi = kMeetTu;  // the distance falls over [T - 1, T]  // the closest approach is within 1e-3 tu of kMeetTu
+  double lo = kMeetTu - 1.0,
+         hi = kMeetTu;  // the distance falls over [T - 1, T]  // the closest approach is within 1e-3 tu of kMeetTu
   for (double t = kMeetTu - 0.01; t < kMeetTu + 0.01; t += 1e-6)
     if (analytic_distance(t) < analytic_distance(hi)) hi = t;
   ASSERT_LT(analytic_distance(hi), kSeparation);

@@ -51,7 +51,7 @@ struct HardCase {
   const char* toml;
   const char* default_method;  // what default_integrator must choose
   RunStatus status;
-  double event_time_tolerance_tu;   // with its reason in the case's comment
+  double event_time_tolerance_tu;  // with its reason in the case's comment
   double final_position_tolerance_km;
 };
 
@@ -63,7 +63,8 @@ testing::AssertionResult agrees(const Outcome& a, const Outcome& reference, cons
   const double dt = std::abs(a.final_state.t_tu - reference.final_state.t_tu);
   if (dt > c.event_time_tolerance_tu) return testing::AssertionFailure() << "end time differs by " << dt << " tu";
   const double dr = largest_position_difference_km(a.final_state, reference.final_state);
-  if (dr > c.final_position_tolerance_km) return testing::AssertionFailure() << "final state differs by " << dr << " km";
+  if (dr > c.final_position_tolerance_km)
+    return testing::AssertionFailure() << "final state differs by " << dr << " km";
   return testing::AssertionSuccess() << "dt " << dt << " tu, dr " << dr << " km";
 }
 
@@ -73,8 +74,9 @@ const HardCase kCases[] = {
     // the event time over dop853 and gauss_jackson8 at 1e-10..1e-13: 2e-7 tu, from the close pass
     // amplifying the local errors; 1e-6 tu leaves a factor 5. The states at the event differ by
     // 1.6 m (measured) for the same reason; 10 m.
-    {"StrongAttraction", "title = \"a\"\n[model]\ngravity = \"point\"\n[thrust]\nterms = [[-1, 1e-5]]\n"
-                         "[run]\nduration_tu = 100\n",
+    {"StrongAttraction",
+     "title = \"a\"\n[model]\ngravity = \"point\"\n[thrust]\nterms = [[-1, 1e-5]]\n"
+     "[run]\nduration_tu = 100\n",
      "dop853", RunStatus::hyperbolic, 1e-6, 1e-2},
     // Large epsilon (1e-2, the first case): an impact after 4 tu of smooth motion. Event
     // location 1e-11 tu plus integration error; 1e-9 tu is the contract.
@@ -86,8 +88,8 @@ const HardCase kCases[] = {
     {"NearCollision", "title = \"c\"\n[run]\nduration_tu = 3000\nmin_separation_km = 100\n", "gauss_jackson8",
      RunStatus::collision, 1e-8, 1e-5},
     // Escape: a strong repulsive constant thrust (0.2 g) drives the pair apart until one orbit opens.
-    {"Escape", "title = \"d\"\n[thrust]\nepsilon = 0.2\n[run]\nduration_tu = 50\n", "dop853",
-     RunStatus::hyperbolic, 1e-9, 1e-6},
+    {"Escape", "title = \"d\"\n[thrust]\nepsilon = 0.2\n[run]\nduration_tu = 50\n", "dop853", RunStatus::hyperbolic,
+     1e-9, 1e-6},
     // Large epsilon without an event (1e-4, below the strong-coupling threshold 1e-3): gauss_jackson8
     // stays the default and must match dop853 to the 1e-12 tolerance's global error after 300 tu
     // (50 revolutions; measured below 1e-6 km).
@@ -99,8 +101,8 @@ const HardCase kCases[] = {
      "title = \"f\"\n[formation]\nsatellites = 3\n[run]\nduration_tu = 2000\nmin_separation_km = 0\n", "dop853",
      RunStatus::ok, 0.0, 1e-2},
     // Six satellites (the paper's cluster) over 300 tu, before its first pass within 0.1 km at 357 tu.
-    {"SixSatellitesClosePasses",
-     "title = \"g\"\n[formation]\nsatellites = 6\n[run]\nduration_tu = 300\n", "dop853", RunStatus::ok, 0.0, 1e-2},
+    {"SixSatellitesClosePasses", "title = \"g\"\n[formation]\nsatellites = 6\n[run]\nduration_tu = 300\n", "dop853",
+     RunStatus::ok, 0.0, 1e-2},
 };
 
 class HardRegime : public testing::TestWithParam<HardCase> {};

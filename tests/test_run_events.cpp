@@ -47,8 +47,7 @@ class ImpactRun : public testing::TestWithParam<std::string> {};
 TEST_P(ImpactRun, EndsAtTheImpactNamingTheSatellite) {
   TempDir dir;
   const std::string method = GetParam();
-  write_text(dir / "s.toml",
-             strong_thrust_tandem(method.empty() ? "" : "[integrator]\nmethod = \"" + method + "\"\n"));
+  write_text(dir / "s.toml", strong_thrust_tandem(method.empty() ? "" : "[integrator]\nmethod = \"" + method + "\"\n"));
   const auto r = run_formflight("run '" + (dir / "s.toml").string() + "' --out '" + (dir / "out").string() + "'");
   ASSERT_EQ(r.exit_code, 3) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / "timeseries.csv.partial"));
@@ -125,8 +124,8 @@ TEST(RunCheck, ConvergedTandemAndALooseToleranceThatIsNot) {
       "title = \"tandem\"\n[formation]\nsatellites = 2\na_km = 7000.0\ndelta_a_km = 1.0\ne = 0.01\n"
       "[run]\nduration_tu = 1500\n";
   write_text(dir / "s.toml", tandem);
-  const auto r = run_formflight("run '" + (dir / "s.toml").string() + "' --check --out '" + (dir / "ok").string() +
-                                "' --quiet");
+  const auto r =
+      run_formflight("run '" + (dir / "s.toml").string() + "' --check --out '" + (dir / "ok").string() + "' --quiet");
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("converged"), std::string::npos) << r.out;
   const std::string check = read_text(dir / "ok" / "check.json");
