@@ -69,8 +69,6 @@ RunConfig read_run(const Source& source, const toml::table* table) {
   // A run shorter than the default interval is sampled once, at its end.
   c.sample_tu = t.number("sample_tu").value_or(std::min(c.sample_tu, c.duration_tu));
   if (!(c.sample_tu > 0.0)) t.fail("sample_tu", "must be positive, got " + to_text(c.sample_tu));
-  if (!(c.sample_tu >= kShortestIntervalTu))
-    t.fail("sample_tu", "at least 1e-9 tu (the shortest integrator step), got " + to_text(c.sample_tu));
   if (c.sample_tu > c.duration_tu) {
     t.fail("sample_tu", to_text(c.sample_tu) + " tu exceeds the run's duration " + to_text(c.duration_tu) + " tu");
   }
@@ -78,6 +76,8 @@ RunConfig read_run(const Source& source, const toml::table* table) {
     t.fail("sample_tu", to_text(c.sample_tu) + " tu gives " + to_text(c.duration_tu / c.sample_tu) +
                             " samples; at most 1e8 (take a larger sample_tu)");
   }
+  if (!(c.sample_tu >= kShortestIntervalTu))
+    t.fail("sample_tu", "at least 1e-9 tu (the shortest integrator step), got " + to_text(c.sample_tu));
   c.min_separation_km = t.number("min_separation_km").value_or(c.min_separation_km);
   if (!(c.min_separation_km >= 0.0) || !std::isfinite(c.min_separation_km))
     t.fail("min_separation_km", "must be >= 0 (0: no collision events), got " + to_text(c.min_separation_km));
