@@ -1,5 +1,6 @@
 // [integrator] and [run].
 #include <algorithm>
+#include <cmath>
 
 #include "app/scenario_sections.hpp"
 #include "sim/ephemeris.hpp"
@@ -24,6 +25,7 @@ const double kShortestDurationTu = IntegratorOptions{}.min_step_tu;
 std::string_view duration_key_of(const TableReader& t) {
   return t.has("duration_days") ? "duration_days" : "duration_tu";
 }
+const double kShortestIntervalTu = kShortestDurationTu;
 }  // namespace
 
 const toml::table& table_or_empty(const toml::table* table) {
@@ -38,7 +40,7 @@ IntegratorConfig read_integrator(const Source& source, const toml::table* table)
   IntegratorConfig c;
   const std::vector<std::string> names = integrator_names();
   source.attempt([&] {
-    c.method = t.string("method").value_or("");  // empty: default_integrator(satellites)
+    c.method = t.string("method").value_or("");  // empty: default_integrator (chosen from the physics)
     if (!c.method.empty() && std::find(names.begin(), names.end(), c.method) == names.end()) {
       std::string valid;
       for (const std::string& name : names) valid += (valid.empty() ? "\"" : ", \"") + name + "\"";
@@ -56,7 +58,7 @@ IntegratorConfig read_integrator(const Source& source, const toml::table* table)
 
 RunConfig read_run(const Source& source, const toml::table* table) {
   const TableReader t(source, table_or_empty(table), "run", header_of(table),
-                      {"duration_tu", "duration_days", "sample_tu"});
+                      {"duration_tu", "duration_days", "sample_tu", "min_separation_km"});
   t.exclusive("duration_tu", "duration_days");
   RunConfig c;
   std::string_view duration_key = "duration_tu";
@@ -92,6 +94,11 @@ RunConfig read_run(const Source& source, const toml::table* table) {
     t.fail("sample_tu", to_text(c.sample_tu) + " tu gives " + to_text(c.duration_tu / c.sample_tu) +
                             " samples; at most 1e8 (take a larger sample_tu)");
   }
+  if (!(c.sample_tu >= kShortestIntervalTu))
+    t.fail("sample_tu", "at least 1e-9 tu (the shortest integrator step), got " + to_text(c.sample_tu));
+  c.min_separation_km = t.number("min_separation_km").value_or(c.min_separation_km);
+  if (!(c.min_separation_km >= 0.0) || !std::isfinite(c.min_separation_km))
+    t.fail("min_separation_km", "must be >= 0 (0: no collision events), got " + to_text(c.min_separation_km));
   return c;
 }
 
