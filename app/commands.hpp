@@ -18,6 +18,7 @@ void add_bench_command(CLI::App& root, int& exit_code);
 void add_paper_command(CLI::App& root, int& exit_code);
 void add_replay_command(CLI::App& root, int& exit_code);
 void add_live_command(CLI::App& root, int& exit_code);
+void add_export_command(CLI::App& root, int& exit_code);
 // `formflight bench live` (app/live_bench.cpp), added to the `bench` subcommand.
 void add_live_bench_command(CLI::App& bench, int& exit_code);
 

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   ff::add_paper_command(root, exit_code);
   ff::add_replay_command(root, exit_code);
   ff::add_live_command(root, exit_code);
+  ff::add_export_command(root, exit_code);
   ff::add_live_bench_command(*root.get_subcommand("bench"), exit_code);
   try {
     root.parse(argc, argv);

@@ -21,6 +21,7 @@
 #include "app/run_statistics.hpp"
 #include "app/scenario.hpp"
 #include "app/scenario_setup.hpp"
+#include "app/trajectory_output.hpp"
 #include "sim/simulation.hpp"
 #include "sim/units.hpp"
 
@@ -35,6 +36,7 @@ struct RunOptions {
   double checkpoint_every_s = 60.0;  // wall-clock seconds between checkpoints; 0: only on SIGINT/SIGTERM
   bool quiet = false;
   bool force = false;
+  TrajectoryOutputOptions trajectory;
 };
 
 constexpr const char* kCheckpointName = "checkpoint.ffck";
@@ -144,6 +146,15 @@ int run(const RunOptions& options) {
   if (resuming && !options.out_dir.empty() && options.out_dir != options.resume_dir)
     return bad_input("--out and --resume name different folders");
   if (!resuming && options.out_dir.empty()) return bad_input("--out DIR (or --resume DIR) is required");
+  if (resuming && options.trajectory.any()) {
+    return bad_input("--oem, --czml and --keep-trajectory need the whole run in memory; they cannot be combined "
+                     "with --resume");
+  }
+  try {
+    check_trajectory_outputs(options.trajectory);
+  } catch (const std::invalid_argument& e) {
+    return bad_input(e.what());
+  }
   const std::filesystem::path out_dir(resuming ? options.resume_dir : options.out_dir);
   const auto csv_path = out_dir / "timeseries.csv";
   const auto summary_path = out_dir / "summary.json";
@@ -260,6 +271,15 @@ int run(const RunOptions& options) {
     // Sample k is at exactly k * sample (no accumulated sum); the last one at the duration.
     Progress progress("run " + scenario.path.filename().string(), duration, "tu", options.quiet);
     std::string status = "ok";
+    std::optional<Trajectory> trajectory;
+    if (options.trajectory.any()) {
+      trajectory.emplace();
+      trajectory->epoch = setup.gravity.epoch;
+      const auto expected = static_cast<std::size_t>(std::min(duration / sample + 2.0, 1e8));
+      trajectory->t_tu.reserve(expected);
+      trajectory->r.reserve(expected * n);
+      trajectory->v.reserve(expected * n);
+    }
     for (long long k = progress_state.next_sample;; ++k) {
       const double t = std::min(static_cast<double>(k) * sample, duration);
       const RunStatus sim_status = sim->advance_to(t);
@@ -273,6 +293,7 @@ int run(const RunOptions& options) {
       }
       append_timeseries_row(block, d);
       stats.add(d);
+      if (trajectory) trajectory->add(sim->state());
       if (block.size() >= kCsvBlockBytes) {
         csv->write(block);
         block.clear();
@@ -297,6 +318,15 @@ int run(const RunOptions& options) {
     // then the checkpoint goes (a kill in between resumes and writes the same files again).
     csv->write(block);
     csv->sync();
+    if (trajectory) {
+      try {
+        write_trajectory_files(*trajectory, options.trajectory,
+                               trajectory_comments(scenario.title, sim->forces().description(), thrust_law(setup.thrust)),
+                               scenario.title, out_dir);
+      } catch (const std::invalid_argument& e) {
+        return bad_input(e.what());
+      }
+    }
     write_file_atomically(summary_path, summary_json(scenario, *sim, status, stats.summarize(), wall_now(),
                                                      stats.samples(), stats.last_time_tu()));
     csv->commit();
@@ -336,6 +366,7 @@ void add_run_command(CLI::App& root, int& exit_code) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", options->quiet, "no progress output");
   cmd->add_flag("--force", options->force, "overwrite existing outputs");
+  add_trajectory_options(*cmd, options->trajectory, true);
   cmd->callback([options, &exit_code] { exit_code = run(*options); });
 }
 

@@ -27,10 +27,12 @@ Scenario parse_scenario(std::string_view text, const std::string& source_name, c
   s.title = *title;
 
   s.formation = read_formation(source, top.table("formation"));
-  if (const toml::node* satellites = top.find("satellite")) {
-    s.overrides = read_satellites(source, source.array(*satellites, "satellite ([[satellite]] tables)"), s.formation);
-  }
+  // The model first: satellites started from an OEM need its epoch.
   s.gravity = read_model(source, top.table("model"), base_dir, asset_dir, s.field_name);
+  if (const toml::node* satellites = top.find("satellite")) {
+    s.overrides = read_satellites(source, source.array(*satellites, "satellite ([[satellite]] tables)"), s.formation,
+                                  s.gravity.epoch, base_dir);
+  }
   s.thrust = read_thrust(source, top.table("thrust"), s.formation.satellites);
   s.integrator = read_integrator(source, top.table("integrator"));
   s.run = read_run(source, top.table("run"));

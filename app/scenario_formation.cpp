@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include "app/interchange/oem_import.hpp"
 #include "app/scenario_sections.hpp"
 #include "sim/units.hpp"
 
@@ -75,6 +76,7 @@ namespace {
 
 const std::vector<std::string_view> kElementKeys = {"a_km", "e", "i_deg", "raan_deg", "argp_deg", "mean_anomaly_deg"};
 const std::vector<std::string_view> kStateKeys = {"r_km", "v_kmps"};
+const std::vector<std::string_view> kOemKeys = {"oem", "oem_object"};
 
 KeplerElements read_override_elements(const TableReader& t, const FormationRecipe& recipe, int index) {
   KeplerElements el = recipe_elements(recipe, static_cast<std::size_t>(index - 1));
@@ -91,6 +93,28 @@ KeplerElements read_override_elements(const TableReader& t, const FormationRecip
   return el;
 }
 
+// The state of `oem_object` in the OEM file `oem` at the epoch; errors inside the OEM are reported
+// at the key, with the OEM's own FILE:LINE:COL.
+CartesianState read_oem_state(const TableReader& t, const Epoch& epoch, const std::filesystem::path& base_dir) {
+  const std::string file = *t.string("oem");
+  if (file.empty()) t.fail("oem", "must name an OEM file");
+  const auto object = t.string("oem_object");
+  if (!object) t.fail_header("missing " + t.qualified("oem_object") + " (the OBJECT_NAME to start from)");
+  std::filesystem::path path(file);
+  if (path.is_relative()) path = base_dir / path;
+  try {
+    const oem::Message message = oem::read_file(path);
+    const StateVector x = oem::inertial_state_at(message, path, *object, epoch);
+    return CartesianState{x.r / units::earth_radius_km, x.v / units::velocity_unit_kmps};
+  } catch (const oem::OemError& e) {
+    t.fail("oem", e.what());
+  }
+  return {};
+}
+
+// Orbit checks of a Cartesian start (the key blamed for the position and the velocity).
+void check_state(const TableReader& t, const CartesianState& s, std::string_view r_key, std::string_view v_key);
+
 CartesianState read_override_state(const TableReader& t) {
   for (std::string_view key : kStateKeys) {
     if (!t.has(key)) t.fail_header("missing " + t.qualified(key) + " (r_km and v_kmps go together)");
@@ -98,30 +122,36 @@ CartesianState read_override_state(const TableReader& t) {
   CartesianState s;
   s.r = t.source().vector3(*t.find("r_km"), t.qualified("r_km")) / units::earth_radius_km;
   s.v = t.source().vector3(*t.find("v_kmps"), t.qualified("v_kmps")) / units::velocity_unit_kmps;
+  check_state(t, s, "r_km", "v_kmps");
+  return s;
+}
+
+void check_state(const TableReader& t, const CartesianState& s, std::string_view r_key, std::string_view v_key) {
   const double r_km = units::re_to_km(s.r.norm());
   if (!(r_km > units::earth_radius_km))
-    t.fail("r_km", "|r| = " + km(r_km) + " is not above the Earth's surface" + kSurface);
+    t.fail(r_key, "|r| = " + km(r_km) + " is not above the Earth's surface" + kSurface);
   // Two-body orbit of the state (mu = 1): vis-viva for a, p = h^2 = a (1 - e^2) for e.
   const double inverse_a = 2.0 / s.r.norm() - s.v.squaredNorm();
-  if (!(inverse_a > 0.0)) t.fail("v_kmps", "the state is not a bound orbit (speed at or above escape speed)");
+  if (!(inverse_a > 0.0)) t.fail(v_key, "the state is not a bound orbit (speed at or above escape speed)");
   const double a = 1.0 / inverse_a;
   const double e = std::sqrt(std::max(0.0, 1.0 - s.r.cross(s.v).squaredNorm() / a));
   const double perigee_km = units::re_to_km(a * (1.0 - e));
   if (!(perigee_km > units::earth_radius_km)) {
-    t.fail("v_kmps", "the orbit's perigee " + km(perigee_km) + " is below the Earth's surface" + kSurface);
+    t.fail(v_key, "the orbit's perigee " + km(perigee_km) + " is below the Earth's surface" + kSurface);
   }
-  return s;
 }
 
 }  // namespace
 
 std::vector<SatelliteOverride> read_satellites(const Source& source, const toml::array& satellites,
-                                               const FormationRecipe& recipe) {
+                                               const FormationRecipe& recipe, const Epoch& epoch,
+                                               const std::filesystem::path& base_dir) {
   std::vector<SatelliteOverride> overrides;
   std::vector<bool> seen(static_cast<std::size_t>(recipe.satellites) + 1, false);
   std::vector<std::string_view> valid_keys = {"index"};
   valid_keys.insert(valid_keys.end(), kElementKeys.begin(), kElementKeys.end());
   valid_keys.insert(valid_keys.end(), kStateKeys.begin(), kStateKeys.end());
+  valid_keys.insert(valid_keys.end(), kOemKeys.begin(), kOemKeys.end());
 
   for (const toml::node& node : satellites) {
     const toml::table& table = source.table(node, "satellite (a [[satellite]] table)");
@@ -138,10 +168,16 @@ std::vector<SatelliteOverride> read_satellites(const Source& source, const toml:
 
     for (std::string_view element : kElementKeys) {
       for (std::string_view state : kStateKeys) t.exclusive(element, state);
+      t.exclusive(element, "oem");
     }
+    for (std::string_view state : kStateKeys) t.exclusive(state, "oem");
+    if (t.has("oem_object") && !t.has("oem")) t.fail("oem_object", "needs satellite.oem (the OEM file to read)");
     SatelliteOverride o;
     o.index = static_cast<int>(*index);
-    if (t.has("r_km") || t.has("v_kmps")) {
+    if (t.has("oem")) {
+      o.state = read_oem_state(t, epoch, base_dir);
+      check_state(t, *o.state, "oem", "oem");
+    } else if (t.has("r_km") || t.has("v_kmps")) {
       o.state = read_override_state(t);
     } else {
       bool any_element = false;

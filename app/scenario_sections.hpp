@@ -15,9 +15,12 @@ namespace ff::scenario_toml {
 
 // [formation]: the paper's recipe.
 FormationRecipe read_formation(const Source& source, const toml::table* table);
-// [[satellite]] tables, validated against the recipe (indices 1..N, each at most once).
+// [[satellite]] tables, validated against the recipe (indices 1..N, each at most once). A table
+// with `oem` (a path relative to base_dir) starts its satellite from the OEM's `oem_object` at
+// the scenario epoch.
 std::vector<SatelliteOverride> read_satellites(const Source& source, const toml::array& satellites,
-                                               const FormationRecipe& recipe);
+                                               const FormationRecipe& recipe, const Epoch& epoch,
+                                               const std::filesystem::path& base_dir);
 
 // [model]. field_name receives the field as written (harmonics only); the resolved path goes
 // into GravityConfig::field_path.

@@ -1,0 +1,46 @@
+#pragma once
+// An OEM of a run's trajectory: one segment per satellite (OBJECT_NAME SATk, OBJECT_ID
+// FORMFLIGHT-k), in TT, in the frame asked for:
+//   GCRF: the simulation's own inertial frame (sim/reference_frame.hpp says why it is GCRF);
+//   EME2000: GCRF turned by the IAU 2000 frame bias;
+//   ITRF: the model's Earth-fixed frame (uniform rotation about the inertial z axis from the
+//     IAU 2000 Earth rotation angle at the epoch), written as REF_FRAME ITRF2000 with a comment
+//     that says it is the model's frame.
+// Version 1.0 has no GCRF: its inertial segments say ICRF (the same axes; the centre is EARTH).
+// Each segment's INTERPOLATION is HERMITE with the smallest odd degree (3..15) whose estimated
+// error (hermite_error_estimate_km) is at most kTargetErrorKm; the estimate is written in a
+// comment, and docs/INTERCHANGE.md gives the measured errors.
+#include <string>
+#include <vector>
+
+#include "app/interchange/oem_message.hpp"
+#include "app/interchange/trajectory.hpp"
+
+namespace ff {
+
+enum class OemFrame { gcrf, eme2000, itrf };
+
+inline constexpr double kTargetErrorKm = 1e-6;  // 1 mm
+
+struct OemExportOptions {
+  OemFrame frame = OemFrame::gcrf;
+  std::string version = "2.0";
+  std::string creation_date;               // UTC, "YYYY-MM-DDThh:mm:ss"
+  std::vector<std::string> comments;       // header comments: title, model, thrust law, tool
+};
+
+// Throws std::invalid_argument for an empty trajectory or a bad version.
+oem::Message trajectory_oem(const Trajectory& trajectory, const OemExportOptions& options);
+
+// "GCRF", "EME2000", "ITRF" (the --oem-frame names).
+const char* oem_frame_name(OemFrame frame);
+
+// The object names of trajectory_oem: "SAT1", "SAT2", ...
+std::string satellite_object_name(std::size_t k);
+
+// CREATION_DATE: SOURCE_DATE_EPOCH (seconds since 1970-01-01 UTC, an integer) when given,
+// else the scenario epoch in UTC, so that the same inputs give the same bytes. Throws
+// std::invalid_argument for a SOURCE_DATE_EPOCH that is not a non-negative integer.
+std::string creation_date(const char* source_date_epoch, const Epoch& scenario_epoch);
+
+}  // namespace ff
