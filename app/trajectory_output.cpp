@@ -60,7 +60,7 @@ void add_trajectory_options(CLI::App& command, TrajectoryOutputOptions& o, bool 
   command.add_option("--czml", o.czml_path, "write the trajectory as CZML (Cesium) to FILE");
   command.add_option("--czml-error-km", o.czml_error_km, "largest position error of the CZML's downsampling, km")
       ->capture_default_str()
-      ->check(CLI::Range(1e-4, 1e4));
+      ->check(CLI::Range(0.01, 1e4));
   if (with_keep) {
     command.add_flag("--keep-trajectory", o.keep,
                      std::string("keep the trajectory in DIR/") + kKeptTrajectoryName + " for formflight export");

@@ -25,8 +25,8 @@ void append_number(std::string& out, double x) {
   out.append(buffer, result.ptr);
 }
 
-// x rounded to 1 mm, as written.
-double to_millimetres(double metres) { return std::round(metres * 1000.0) / 1000.0; }
+// Rounded to the written resolution: 1 m for positions, 1 ms for times.
+double rounded(double x, double resolution) { return std::round(x / resolution) * resolution; }
 
 void append_json_string(std::string& out, const std::string& text) {
   out += '"';
@@ -64,10 +64,25 @@ std::vector<std::size_t> strided(std::size_t samples, std::size_t stride) {
 // The largest distance (km) between the Lagrange interpolant of degree d through the kept
 // samples (Cesium's window: for a time after kept sample j, the d + 1 kept samples from
 // j - floor(d / 2), pushed inward at the ends) and the run's position, over all run samples;
-// it stops early once above `limit_km`.
+// it stops early once above `limit_km`. The kept samples are evenly strided but for the last, so
+// the weights of a sample depend only on its offset from its window's first sample: they are
+// computed once per offset for the regular windows.
 double lagrange_error_km(const Trajectory& tr, std::size_t k, const std::vector<std::size_t>& kept, int degree,
                          double limit_km) {
   const std::size_t points = std::min<std::size_t>(static_cast<std::size_t>(degree) + 1, kept.size());
+  const std::size_t stride = kept.size() > 1 ? kept[1] - kept[0] : 1;
+  std::vector<std::vector<double>> cached(stride * points);
+  const auto weights_of = [&](std::size_t first, std::size_t i, std::vector<double>& w) {
+    const double t = tr.t_tu[i];
+    w.assign(points, 1.0);
+    for (std::size_t a = 0; a < points; ++a) {
+      const double ta = tr.t_tu[kept[first + a]];
+      for (std::size_t b = 0; b < points; ++b)
+        if (b != a) w[a] *= (t - tr.t_tu[kept[first + b]]) / (ta - tr.t_tu[kept[first + b]]);
+    }
+  };
+  const bool last_regular = kept.size() < 2 || kept.back() - kept[kept.size() - 2] == stride;
+  std::vector<double> direct;
   double worst = 0.0;
   std::size_t j = 0;  // kept[j] <= i < kept[j + 1]
   for (std::size_t i = 0; i < tr.samples(); ++i) {
@@ -76,15 +91,16 @@ double lagrange_error_km(const Trajectory& tr, std::size_t k, const std::vector<
     const std::size_t back = (points - 1) / 2;
     std::size_t first = j >= back ? j - back : 0;
     first = std::min(first, kept.size() - points);
-    const double t = tr.t_tu[i];
-    Vec3 sum = Vec3::Zero();
-    for (std::size_t a = 0; a < points; ++a) {
-      double w = 1.0;
-      const double ta = tr.t_tu[kept[first + a]];
-      for (std::size_t b = 0; b < points; ++b)
-        if (b != a) w *= (t - tr.t_tu[kept[first + b]]) / (ta - tr.t_tu[kept[first + b]]);
-      sum += w * tr.position(kept[first + a], k);
+    const std::vector<double>* w = &direct;
+    if (last_regular || first + points < kept.size()) {
+      std::vector<double>& slot = cached[i - kept[first]];
+      if (slot.empty()) weights_of(first, i, slot);
+      w = &slot;
+    } else {
+      weights_of(first, i, direct);
     }
+    Vec3 sum = Vec3::Zero();
+    for (std::size_t a = 0; a < points; ++a) sum += (*w)[a] * tr.position(kept[first + a], k);
     worst = std::max(worst, units::re_to_km((sum - tr.position(i, k)).norm()));
     if (worst > limit_km) return worst;
   }
@@ -92,12 +108,13 @@ double lagrange_error_km(const Trajectory& tr, std::size_t k, const std::vector<
 }
 
 Downsampled downsample(const Trajectory& tr, std::size_t k, double error_km) {
-  // Leave room in the bound for the 1 mm rounding of the written positions.
-  const double budget_km = error_km - 2e-6;
+  // Leave room in the bound for the rounding of the written numbers: positions to 1 m (0.9 m at
+  // most), times to 1 ms (under 4 m of orbital motion).
+  const double budget_km = error_km - 0.005;
   Downsampled best;
   best.kept = strided(tr.samples(), 1);
   best.worst_km = 0.0;
-  for (const int degree : {5, 7, 9}) {
+  for (const int degree : {5, 7, 9, 11, 13, 15}) {
     const auto fits = [&](std::size_t stride, double& worst) {
       worst = lagrange_error_km(tr, k, strided(tr.samples(), stride), degree, budget_km);
       return worst <= budget_km;
@@ -140,7 +157,7 @@ void append_rgba(std::string& out, const render::Rgb8& c, int alpha) {
 
 std::string write_czml(const Trajectory& tr, const CzmlOptions& options, CzmlReport* report) {
   if (tr.samples() == 0 || tr.satellites == 0) throw std::invalid_argument("the run kept no trajectory samples");
-  if (!(options.error_km > 1e-5)) throw std::invalid_argument("the CZML error bound must be above 1e-5 km");
+  if (!(options.error_km >= 0.01)) throw std::invalid_argument("the CZML error bound must be at least 0.01 km");
   const Epoch start = epoch_plus_tu(tr.epoch, tr.t_tu.front());
   const Epoch stop = epoch_plus_tu(tr.epoch, tr.t_tu.back());
   const std::string interval = utc_text(start) + "/" + utc_text(stop);
@@ -182,10 +199,10 @@ std::string write_czml(const Trajectory& tr, const CzmlOptions& options, CzmlRep
     for (std::size_t n = 0; n < d.kept.size(); ++n) {
       const std::size_t i = d.kept[n];
       if (n > 0) out += ',';
-      append_number(out, (tr.t_tu[i] - tr.t_tu.front()) * units::time_unit_s);
+      append_number(out, rounded((tr.t_tu[i] - tr.t_tu.front()) * units::time_unit_s, 1e-3));
       for (int axis = 0; axis < 3; ++axis) {
         out += ',';
-        append_number(out, to_millimetres(tr.position(i, k)[axis] * kMetresPerRe));
+        append_number(out, rounded(tr.position(i, k)[axis] * kMetresPerRe, 1.0));
       }
     }
     out += "]}}";

@@ -9,10 +9,11 @@
 //   - per pair (1, k) "SAT1-SATk": a straight line between the two (its positions reference the
 //     satellites', so Cesium draws it from the same interpolants).
 // Downsampling: each satellite keeps every s-th run sample (and the last), with the Lagrange
-// degree d in {5, 7, 9} and the largest stride s such that the interpolant Cesium builds (the
+// degree d in {5, 7, ..., 15} and the largest stride s such that the interpolant Cesium builds (the
 // d + 1 kept samples around the time, chosen as Cesium's SampledProperty chooses them) is within
 // error_km of the run's position at every run sample; the pair (d, s) with the fewest kept samples
-// wins. Positions are written to 1 mm. The document states the bound and the measured error.
+// wins. Positions are written to 1 m and times to 1 ms (the check keeps 5 m of the bound for that).
+// The document's description states the bound.
 #include <string>
 
 #include "app/interchange/trajectory.hpp"

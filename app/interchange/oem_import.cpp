@@ -36,7 +36,7 @@ StateVector inertial_state_at(const Message& message, const std::filesystem::pat
   const StateVector x = interpolate(s, epoch);
   if (s.ref_frame == "EME2000") return StateVector{dcm_eme2000_gcrf().transpose() * x.r, dcm_eme2000_gcrf().transpose() * x.v};
   if (is_earth_fixed_frame(s.ref_frame)) {
-    return earth_fixed_to_inertial(x, earth_rotation_angle_rad(epoch), units::earth_rotation_rad_s);
+    return earth_fixed_to_inertial(x, earth_rotation_angle_rad(epoch), units::earth_rotation_rad_s);  // as exported
   }
   return x;
 }

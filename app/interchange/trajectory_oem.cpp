@@ -35,14 +35,15 @@ std::string ref_frame(OemFrame frame, const std::string& version) {
   return "?";
 }
 
-oem::Sample sample_in(OemFrame frame, const Trajectory& tr, std::size_t i, std::size_t k, const EarthRotation& earth) {
+oem::Sample sample_in(OemFrame frame, const Trajectory& tr, std::size_t i, std::size_t k) {
   const Vec3& r = tr.position(i, k);
   const Vec3& v = tr.velocity(i, k);
   StateVector x{r, v};
   if (frame == OemFrame::eme2000) {
     x = StateVector{dcm_eme2000_gcrf() * r, dcm_eme2000_gcrf() * v};
   } else if (frame == OemFrame::itrf) {
-    x = inertial_to_earth_fixed(x, earth.angle_rad(tr.t_tu[i]), units::earth_rotation_rad_tu);
+    x = inertial_to_earth_fixed(x, earth_rotation_angle_rad(epoch_plus_tu(tr.epoch, tr.t_tu[i])),
+                                units::earth_rotation_rad_tu);
   }
   oem::Sample s;
   s.epoch = epoch_plus_tu(tr.epoch, tr.t_tu[i]);
@@ -71,7 +72,6 @@ oem::Message trajectory_oem(const Trajectory& tr, const OemExportOptions& option
   m.header_comments = options.comments;
   m.creation_date = options.creation_date;
   m.originator = "formflight";
-  const EarthRotation earth(tr.epoch, true);
   for (std::size_t k = 0; k < tr.satellites; ++k) {
     oem::Segment s;
     s.object_name = satellite_object_name(k);
@@ -79,14 +79,14 @@ oem::Message trajectory_oem(const Trajectory& tr, const OemExportOptions& option
     s.ref_frame = ref_frame(options.frame, options.version);
     s.time_system = TimeScale::tt;
     s.samples.reserve(tr.samples());
-    for (std::size_t i = 0; i < tr.samples(); ++i) s.samples.push_back(sample_in(options.frame, tr, i, k, earth));
+    for (std::size_t i = 0; i < tr.samples(); ++i) s.samples.push_back(sample_in(options.frame, tr, i, k));
     s.start_time = s.samples.front().epoch;
     s.stop_time = s.samples.back().epoch;
     if (options.frame == OemFrame::gcrf && options.version == "1.0") {
       s.comments.push_back("ICRF axes centred at the Earth: the GCRF, the simulation's inertial frame");
     } else if (options.frame == OemFrame::itrf) {
-      s.comments.push_back("Earth-fixed frame of the model: uniform rotation n_E = 7.292115e-5 rad/s about the");
-      s.comments.push_back("inertial z axis from the IAU 2000 Earth rotation angle at the epoch (UT1 = TT - 69.184 s);");
+      s.comments.push_back("Earth-fixed frame of the model: rotation about the inertial z axis by the IAU 2000 Earth");
+      s.comments.push_back("rotation angle of each date (UT1 = TT - 69.184 s), velocities with n_E = 7.292115e-5 rad/s;");
       s.comments.push_back("no precession, nutation or polar motion, so not a realisation of the ITRS");
     }
     s.interpolation = oem::Interpolation::hermite;

@@ -3,9 +3,11 @@
 // FORMFLIGHT-k), in TT, in the frame asked for:
 //   GCRF: the simulation's own inertial frame (sim/reference_frame.hpp says why it is GCRF);
 //   EME2000: GCRF turned by the IAU 2000 frame bias;
-//   ITRF: the model's Earth-fixed frame (uniform rotation about the inertial z axis from the
-//     IAU 2000 Earth rotation angle at the epoch), written as REF_FRAME ITRF2000 with a comment
-//     that says it is the model's frame.
+//   ITRF: the model's Earth-fixed frame (rotation about the inertial z axis by the IAU 2000 Earth
+//     rotation angle of each sample's date, the angle that the model's field starts from; the
+//     field then turns at the paper's n_E, 5e-5 rad a year away from it), written as REF_FRAME
+//     ITRF2000 with a comment that says it is the model's frame. The importer (oem_import.hpp)
+//     uses the same angle, so an ITRF file imports back exactly.
 // Version 1.0 has no GCRF: its inertial segments say ICRF (the same axes; the centre is EARTH).
 // Each segment's INTERPOLATION is HERMITE with the smallest odd degree (3..15) whose estimated
 // error (hermite_error_estimate_km) is at most kTargetErrorKm; the estimate is written in a
