@@ -29,7 +29,8 @@ int bad_input(const std::string& message) {
 // The run's trajectory from its kept OEM: the epoch from the header comment, the states of the
 // segments SAT1..SATN back in paper units (equal to the run's to 1 ulp: km = R_E * 6378.137
 // and back), the times from the sample epochs.
-Trajectory kept_trajectory(const oem::Message& m, const std::filesystem::path& path, std::vector<std::string>& comments) {
+Trajectory kept_trajectory(const oem::Message& m, const std::filesystem::path& path,
+                           std::vector<std::string>& comments) {
   Trajectory tr;
   bool have_epoch = false;
   for (const std::string& c : m.header_comments) {
@@ -43,15 +44,17 @@ Trajectory kept_trajectory(const oem::Message& m, const std::filesystem::path& p
       comments.push_back(c);
     }
   }
-  if (!have_epoch) throw oem::OemError(path.string(), 1, 1, "not a kept trajectory: no '" + std::string(kEpochCommentPrefix) + "' comment");
+  if (!have_epoch)
+    throw oem::OemError(path.string(), 1, 1,
+                        "not a kept trajectory: no '" + std::string(kEpochCommentPrefix) + "' comment");
   const std::size_t n = m.segments.size();
   const std::size_t samples = m.segments.front().samples.size();
   for (std::size_t k = 0; k < n; ++k) {
     const oem::Segment& s = m.segments[k];
     if (s.object_name != satellite_object_name(k) || s.ref_frame != "GCRF" || s.samples.size() != samples) {
-      throw oem::OemError(path.string(), s.meta_line, 1, "not a kept trajectory: segment " + std::to_string(k + 1) +
-                                                             " must be " + satellite_object_name(k) +
-                                                             " in GCRF with as many samples as the first");
+      throw oem::OemError(path.string(), s.meta_line, 1,
+                          "not a kept trajectory: segment " + std::to_string(k + 1) + " must be " +
+                              satellite_object_name(k) + " in GCRF with as many samples as the first");
     }
   }
   tr.satellites = n;

@@ -147,8 +147,9 @@ int run(const RunOptions& options) {
     return bad_input("--out and --resume name different folders");
   if (!resuming && options.out_dir.empty()) return bad_input("--out DIR (or --resume DIR) is required");
   if (resuming && options.trajectory.any()) {
-    return bad_input("--oem, --czml and --keep-trajectory need the whole run in memory; they cannot be combined "
-                     "with --resume");
+    return bad_input(
+        "--oem, --czml and --keep-trajectory need the whole run in memory; they cannot be combined "
+        "with --resume");
   }
   try {
     check_trajectory_outputs(options.trajectory);
@@ -320,9 +321,10 @@ int run(const RunOptions& options) {
     csv->sync();
     if (trajectory) {
       try {
-        write_trajectory_files(*trajectory, options.trajectory,
-                               trajectory_comments(scenario.title, sim->forces().description(), thrust_law(setup.thrust)),
-                               scenario.title, out_dir);
+        write_trajectory_files(
+            *trajectory, options.trajectory,
+            trajectory_comments(scenario.title, sim->forces().description(), thrust_law(setup.thrust)), scenario.title,
+            out_dir);
       } catch (const std::invalid_argument& e) {
         return bad_input(e.what());
       }

@@ -22,7 +22,9 @@ double uniform_offset_s(TimeScale scale) {
   }
 }
 
-Epoch plus_seconds(double jd1, double jd2, double seconds) { return Epoch{jd1, jd2 + seconds / units::seconds_per_day}; }
+Epoch plus_seconds(double jd1, double jd2, double seconds) {
+  return Epoch{jd1, jd2 + seconds / units::seconds_per_day};
+}
 
 [[noreturn]] void reject_status(int status, int month, int day, int hour, int minute, double second) {
   switch (status) {
@@ -68,7 +70,8 @@ Epoch tt_from_calendar(TimeScale scale, int year, int month, int day, int hour, 
   double jd1 = 0.0;
   double jd2 = 0.0;
   // ERFA's scale names: "UTC" applies the leap-second day length; any other is uniform.
-  const int status = eraDtf2d(scale == TimeScale::utc ? "UTC" : "TT", year, month, day, hour, minute, second, &jd1, &jd2);
+  const int status =
+      eraDtf2d(scale == TimeScale::utc ? "UTC" : "TT", year, month, day, hour, minute, second, &jd1, &jd2);
   if (status < 0 || status >= 2) {  // 1: a year past ERFA's leap-second table, accepted
     reject_status(status, month, day, hour, minute, second);
   }

@@ -55,6 +55,24 @@ elseif(FORMFLIGHT_REQUIRE_E2E)
   message(FATAL_ERROR "FORMFLIGHT_REQUIRE_E2E: xvfb-run, xdotool or python3 not found (tools/setup.sh --tests installs them)")
 endif()
 
+# Trajectory files read by other readers (label "interop"): the OEMs by an independent checker
+# written from the CCSDS standard's text (python3), the CZML by CesiumJS under node (the npm
+# package `cesium`, installed into BUILD/cesium by `tools/setup.sh --tests`).
+if(Python3_Interpreter_FOUND)
+  add_test(NAME interop_oem COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/interop/interchange_interop.py
+           --formflight $<TARGET_FILE:formflight> oem)
+  set_tests_properties(interop_oem PROPERTIES LABELS interop TIMEOUT 300 ENVIRONMENT SOURCE_DATE_EPOCH=0)
+endif()
+find_program(FORMFLIGHT_NODE node)
+set(FORMFLIGHT_CESIUM_DIR ${PROJECT_BINARY_DIR}/cesium)
+if(Python3_Interpreter_FOUND AND FORMFLIGHT_NODE AND EXISTS ${FORMFLIGHT_CESIUM_DIR}/node_modules/cesium)
+  add_test(NAME interop_czml_cesium COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/interop/interchange_interop.py
+           --formflight $<TARGET_FILE:formflight> czml --node ${FORMFLIGHT_NODE} --cesium ${FORMFLIGHT_CESIUM_DIR})
+  set_tests_properties(interop_czml_cesium PROPERTIES LABELS interop TIMEOUT 300)
+elseif(FORMFLIGHT_REQUIRE_E2E)
+  message(FATAL_ERROR "FORMFLIGHT_REQUIRE_E2E: node or ${FORMFLIGHT_CESIUM_DIR}/node_modules/cesium not found (tools/setup.sh --tests installs them)")
+endif()
+
 # The style check (label "lint"; package clang-format): every C++ file as .clang-format says.
 find_program(FORMFLIGHT_CLANG_FORMAT clang-format)
 if(FORMFLIGHT_CLANG_FORMAT)

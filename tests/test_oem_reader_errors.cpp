@@ -15,26 +15,26 @@ namespace {
 
 // Line k of the message is element k - 1.
 const std::vector<std::string> kValid = {
-    "CCSDS_OEM_VERS = 2.0",                             // 1
-    "COMMENT a valid message",                          // 2
-    "CREATION_DATE = 2015-01-01T00:00:00",              // 3
-    "ORIGINATOR = test",                                // 4
-    "",                                                 // 5
-    "META_START",                                       // 6
-    "OBJECT_NAME = SAT1",                               // 7
-    "OBJECT_ID = FORMFLIGHT-1",                         // 8
-    "CENTER_NAME = EARTH",                              // 9
-    "REF_FRAME = GCRF",                                 // 10
-    "TIME_SYSTEM = TT",                                 // 11
-    "START_TIME = 2015-01-01T00:00:00.000",             // 12
-    "STOP_TIME = 2015-01-01T00:20:00.000",              // 13
-    "INTERPOLATION = HERMITE",                          // 14
-    "INTERPOLATION_DEGREE = 5",                         // 15
-    "META_STOP",                                        // 16
-    "",                                                 // 17
-    "2015-01-01T00:00:00.000 7000 0 0 0 7.5 0",         // 18
-    "2015-01-01T00:10:00.000 6800 1500 0 -1.6 7.3 0",   // 19
-    "2015-01-01T00:20:00.000 6300 2900 0 -3.2 6.8 0",   // 20
+    "CCSDS_OEM_VERS = 2.0",                            // 1
+    "COMMENT a valid message",                         // 2
+    "CREATION_DATE = 2015-01-01T00:00:00",             // 3
+    "ORIGINATOR = test",                               // 4
+    "",                                                // 5
+    "META_START",                                      // 6
+    "OBJECT_NAME = SAT1",                              // 7
+    "OBJECT_ID = FORMFLIGHT-1",                        // 8
+    "CENTER_NAME = EARTH",                             // 9
+    "REF_FRAME = GCRF",                                // 10
+    "TIME_SYSTEM = TT",                                // 11
+    "START_TIME = 2015-01-01T00:00:00.000",            // 12
+    "STOP_TIME = 2015-01-01T00:20:00.000",             // 13
+    "INTERPOLATION = HERMITE",                         // 14
+    "INTERPOLATION_DEGREE = 5",                        // 15
+    "META_STOP",                                       // 16
+    "",                                                // 17
+    "2015-01-01T00:00:00.000 7000 0 0 0 7.5 0",        // 18
+    "2015-01-01T00:10:00.000 6800 1500 0 -1.6 7.3 0",  // 19
+    "2015-01-01T00:20:00.000 6300 2900 0 -3.2 6.8 0",  // 20
 };
 
 std::string joined(const std::vector<std::string>& lines) {
@@ -45,10 +45,10 @@ std::string joined(const std::vector<std::string>& lines) {
 
 struct Case {
   const char* name;
-  int line;                    // the line to change (1-based); 0: none
-  const char* replacement;     // the new text of that line; nullptr: delete the line
-  const char* where;           // expected "LINE:COL"
-  const char* message;         // expected part of the message
+  int line;                 // the line to change (1-based); 0: none
+  const char* replacement;  // the new text of that line; nullptr: delete the line
+  const char* where;        // expected "LINE:COL"
+  const char* message;      // expected part of the message
 };
 
 const std::vector<Case> kCases = {

@@ -26,7 +26,7 @@ case "${1:-}" in
   *) echo "setup: unknown option '$1' (usage: bash tools/setup.sh [--tests])" >&2; exit 2 ;;
 esac
 if [ "$with_tests" = 1 ]; then
-  packages+=(python3 chromium chromium-driver xvfb xauth xdotool clang libclang-rt-14-dev clang-format)
+  packages+=(python3 chromium chromium-driver xvfb xauth xdotool clang libclang-rt-14-dev clang-format nodejs npm)
 fi
 
 missing=()
@@ -47,6 +47,11 @@ if [ ! -f build/CMakeCache.txt ]; then
 fi
 # Configured again each time (a second or two): the end-to-end tests exist only when their
 # programs were found at configuration, so a build tree made before --tests must look again.
+# CesiumJS for the CZML interop test (label "interop"), from the npm registry into build/cesium.
+if [ "$with_tests" = 1 ] && [ ! -d build/cesium/node_modules/cesium ]; then
+  mkdir -p build/cesium
+  npm install --prefix build/cesium --no-audit --no-fund --loglevel=error cesium@1.148.0 >/dev/null
+fi
 cmake -S . -B build -DFORMFLIGHT_REQUIRE_E2E=$([ "$with_tests" = 1 ] && echo ON || echo OFF) >/dev/null
 if ! cmake --build build --parallel "$jobs" >build/build.log 2>&1; then
   cat build/build.log

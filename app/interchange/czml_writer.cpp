@@ -182,7 +182,8 @@ std::string write_czml(const Trajectory& tr, const CzmlOptions& options, CzmlRep
     const std::string name = satellite_object_name(k);
     const render::Rgb8 colour = render::satellite_colour(k);
     out += ",\n{\"id\":\"" + name + "\",\"name\":\"" + name + "\",\"availability\":\"" + interval + "\",";
-    out += "\"label\":{\"text\":\"" + name + "\",\"font\":\"12pt sans-serif\",\"horizontalOrigin\":\"LEFT\","
+    out += "\"label\":{\"text\":\"" + name +
+           "\",\"font\":\"12pt sans-serif\",\"horizontalOrigin\":\"LEFT\","
            "\"pixelOffset\":{\"cartesian2\":[8,0]},\"fillColor\":";
     append_rgba(out, colour, 255);
     out += "},\"point\":{\"pixelSize\":6,\"color\":";
@@ -193,9 +194,10 @@ std::string write_czml(const Trajectory& tr, const CzmlOptions& options, CzmlRep
     append_number(out, orbit_s);
     out += ",\"material\":{\"solidColor\":{\"color\":";
     append_rgba(out, colour, 255);
-    out += "}}},\"position\":{\"referenceFrame\":\"INERTIAL\",\"interpolationAlgorithm\":\"LAGRANGE\","
-           "\"interpolationDegree\":" +
-           std::to_string(d.degree) + ",\"epoch\":\"" + utc_text(start) + "\",\"cartesian\":[";
+    out +=
+        "}}},\"position\":{\"referenceFrame\":\"INERTIAL\",\"interpolationAlgorithm\":\"LAGRANGE\","
+        "\"interpolationDegree\":" +
+        std::to_string(d.degree) + ",\"epoch\":\"" + utc_text(start) + "\",\"cartesian\":[";
     for (std::size_t n = 0; n < d.kept.size(); ++n) {
       const std::size_t i = d.kept[n];
       if (n > 0) out += ',';

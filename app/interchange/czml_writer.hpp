@@ -26,8 +26,8 @@ struct CzmlOptions {
 };
 
 struct CzmlReport {
-  std::size_t samples_kept = 0;    // over all satellites
-  double worst_error_km = 0.0;     // the largest error found at the run's samples
+  std::size_t samples_kept = 0;  // over all satellites
+  double worst_error_km = 0.0;   // the largest error found at the run's samples
 };
 
 // Throws std::invalid_argument for an empty trajectory or a non-positive error bound.

@@ -8,8 +8,8 @@
 
 namespace ff::oem {
 
-StateVector inertial_state_at(const Message& message, const std::filesystem::path& path,
-                              const std::string& object_name, const Epoch& epoch) {
+StateVector inertial_state_at(const Message& message, const std::filesystem::path& path, const std::string& object_name,
+                              const Epoch& epoch) {
   const Segment* named = nullptr;
   const Segment* covering = nullptr;
   std::string names;
@@ -19,7 +19,8 @@ StateVector inertial_state_at(const Message& message, const std::filesystem::pat
     if (!named) named = &s;
     if (!covering && covers(s, epoch)) covering = &s;
   }
-  if (!named) throw OemError(path.string(), 1, 1, "no segment has OBJECT_NAME " + object_name + " (it has " + names + ")");
+  if (!named)
+    throw OemError(path.string(), 1, 1, "no segment has OBJECT_NAME " + object_name + " (it has " + names + ")");
   if (!covering) {
     const Segment& s = *named;
     throw OemError(path.string(), s.line_of("START_TIME"), 1,
@@ -34,7 +35,8 @@ StateVector inertial_state_at(const Message& message, const std::filesystem::pat
                    "CENTER_NAME " + s.center_name + ": formflight starts satellites from geocentric states (EARTH)");
   }
   const StateVector x = interpolate(s, epoch);
-  if (s.ref_frame == "EME2000") return StateVector{dcm_eme2000_gcrf().transpose() * x.r, dcm_eme2000_gcrf().transpose() * x.v};
+  if (s.ref_frame == "EME2000")
+    return StateVector{dcm_eme2000_gcrf().transpose() * x.r, dcm_eme2000_gcrf().transpose() * x.v};
   if (is_earth_fixed_frame(s.ref_frame)) {
     return earth_fixed_to_inertial(x, earth_rotation_angle_rad(epoch), units::earth_rotation_rad_s);  // as exported
   }

@@ -14,7 +14,7 @@ namespace ff::oem {
 
 // km and km/s. Throws OemError at the file's position: no segment of that name (naming those
 // present), a CENTER_NAME other than EARTH, an epoch outside the object's samples.
-StateVector inertial_state_at(const Message& message, const std::filesystem::path& path,
-                              const std::string& object_name, const Epoch& epoch);
+StateVector inertial_state_at(const Message& message, const std::filesystem::path& path, const std::string& object_name,
+                              const Epoch& epoch);
 
 }  // namespace ff::oem

@@ -15,9 +15,8 @@ double seconds_between(const Epoch& from, const Epoch& to) { return days_between
 
 // Index of the first sample of the window of `points` samples around `epoch`.
 std::size_t window_start(const Segment& s, const Epoch& epoch, std::size_t points) {
-  const auto after = std::upper_bound(s.samples.begin(), s.samples.end(), epoch, [](const Epoch& e, const Sample& x) {
-    return days_between(e, x.epoch) > 0.0;
-  });
+  const auto after = std::upper_bound(s.samples.begin(), s.samples.end(), epoch,
+                                      [](const Epoch& e, const Sample& x) { return days_between(e, x.epoch) > 0.0; });
   const std::size_t at = static_cast<std::size_t>(std::max<long>(0, (after - s.samples.begin()) - 1));
   const std::size_t back = (points - 1) / 2;
   const std::size_t first = at >= back ? at - back : 0;
@@ -70,7 +69,7 @@ Vec3 lagrange(const std::vector<double>& t, const std::vector<Vec3>& f, double x
 }
 
 StateVector interpolate_with(const Segment& s, const Epoch& epoch, Interpolation method, int degree) {
-  const std::size_t wanted = method == Interpolation::hermite ? static_cast<std::size_t>(std::max(2, (degree + 1) / 2))
+  const std::size_t wanted = method == Interpolation::hermite  ? static_cast<std::size_t>(std::max(2, (degree + 1) / 2))
                              : method == Interpolation::linear ? 2
                                                                : static_cast<std::size_t>(degree + 1);
   const std::size_t points = std::min(wanted, s.samples.size());

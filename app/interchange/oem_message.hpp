@@ -18,10 +18,10 @@ namespace ff::oem {
 enum class Interpolation { hermite, lagrange, linear };
 
 struct Sample {
-  Epoch epoch;      // TT
-  Vec3 r_km;        // X, Y, Z
-  Vec3 v_kmps;      // X_DOT, Y_DOT, Z_DOT
-  int line = 0;     // 1-based line in the file it was read from (0 when built in memory)
+  Epoch epoch;   // TT
+  Vec3 r_km;     // X, Y, Z
+  Vec3 v_kmps;   // X_DOT, Y_DOT, Z_DOT
+  int line = 0;  // 1-based line in the file it was read from (0 when built in memory)
 };
 
 struct Segment {
@@ -36,7 +36,7 @@ struct Segment {
   std::optional<Epoch> useable_start_time;
   std::optional<Epoch> useable_stop_time;
   std::optional<Interpolation> interpolation;
-  int interpolation_degree = 0;  // meaningful when interpolation is set
+  int interpolation_degree = 0;            // meaningful when interpolation is set
   std::vector<std::string> data_comments;  // COMMENT lines at the start of the data block
   std::vector<Sample> samples;
   int meta_line = 0;  // line of META_START in the file (0 when built in memory)

@@ -285,8 +285,9 @@ class Reader {
       const std::size_t index = static_cast<std::size_t>(found - kMetaKeywords.begin());
       if (seen[index]) fail(line, 1, std::string(kv.key) + " is given twice");
       if (index < next_keyword) {
-        fail(line, 1, std::string(kv.key) + " is out of order (it must come before " +
-                          std::string(kMetaKeywords[next_keyword - 1].name) + ")");
+        fail(line, 1,
+             std::string(kv.key) + " is out of order (it must come before " +
+                 std::string(kMetaKeywords[next_keyword - 1].name) + ")");
       }
       for (std::size_t k = next_keyword; k < index; ++k) {
         if (kMetaKeywords[k].mandatory) {
@@ -307,8 +308,9 @@ class Reader {
         s.center_name = value;
       } else if (kv.key == "REF_FRAME") {
         if (!is_known_frame(value)) {
-          fail(line, col, "unknown or unsupported REF_FRAME '" + value +
-                              "' (this reader takes GCRF, ICRF, EME2000, ITRF2000, ITRF-93, ITRF-97)");
+          fail(line, col,
+               "unknown or unsupported REF_FRAME '" + value +
+                   "' (this reader takes GCRF, ICRF, EME2000, ITRF2000, ITRF-93, ITRF-97)");
         }
         if (version == "1.0" && value == "GCRF") fail(line, col, "REF_FRAME GCRF is not defined in OEM version 1.0");
         s.ref_frame = value;
@@ -322,7 +324,8 @@ class Reader {
         s.start_time = epoch(line, col, kv.value, *scale);
       } else if (kv.key == "USEABLE_START_TIME") {
         s.useable_start_time = epoch(line, col, kv.value, *scale);
-        if (days_between(s.start_time, *s.useable_start_time) < 0.0) fail(line, col, "USEABLE_START_TIME is before START_TIME");
+        if (days_between(s.start_time, *s.useable_start_time) < 0.0)
+          fail(line, col, "USEABLE_START_TIME is before START_TIME");
       } else if (kv.key == "USEABLE_STOP_TIME") {
         s.useable_stop_time = epoch(line, col, kv.value, *scale);
         if (s.useable_start_time && days_between(*s.useable_start_time, *s.useable_stop_time) < 0.0)
@@ -387,8 +390,8 @@ class Reader {
                  " fields");
       }
       if (count != 7 && count != max_fields) {
-        fail(line, columns[7], "a data line has 7 fields (10 with accelerations in version 2.0), got " +
-                                   std::to_string(count));
+        fail(line, columns[7],
+             "a data line has 7 fields (10 with accelerations in version 2.0), got " + std::to_string(count));
       }
       Sample sample;
       sample.line = line.number;
@@ -411,12 +414,14 @@ class Reader {
         fail(line, columns[0], "epoch " + std::string(fields[0]) + " is outside START_TIME..STOP_TIME");
       }
       if (!s.samples.empty() && !(days_between(s.samples.back().epoch, sample.epoch) > 0.0)) {
-        fail(line, columns[0], "epoch " + std::string(fields[0]) + " does not follow the previous sample's (line " +
-                                   std::to_string(s.samples.back().line) + ")");
+        fail(line, columns[0],
+             "epoch " + std::string(fields[0]) + " does not follow the previous sample's (line " +
+                 std::to_string(s.samples.back().line) + ")");
       }
       s.samples.push_back(sample);
     }
-    if (s.samples.empty()) fail_at(last_line_ + (has_current_ ? 0 : 1), 1, "segment " + s.object_name + " has no data lines");
+    if (s.samples.empty())
+      fail_at(last_line_ + (has_current_ ? 0 : 1), 1, "segment " + s.object_name + " has no data lines");
   }
 
   std::string_view text_;
@@ -445,9 +450,9 @@ Message read_file(const std::filesystem::path& path) {
   const std::uintmax_t size = std::filesystem::file_size(path, error);
   if (error) throw OemError(path.string(), 1, 1, "cannot open the OEM file: " + error.message());
   if (size > kMaxFileBytes) {
-    throw OemError(path.string(), 1, 1,
-                   "the file has " + std::to_string(size) + " bytes, over the reader's limit of " +
-                       std::to_string(kMaxFileBytes));
+    throw OemError(
+        path.string(), 1, 1,
+        "the file has " + std::to_string(size) + " bytes, over the reader's limit of " + std::to_string(kMaxFileBytes));
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw OemError(path.string(), 1, 1, "cannot open the OEM file");

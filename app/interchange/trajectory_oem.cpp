@@ -86,7 +86,8 @@ oem::Message trajectory_oem(const Trajectory& tr, const OemExportOptions& option
       s.comments.push_back("ICRF axes centred at the Earth: the GCRF, the simulation's inertial frame");
     } else if (options.frame == OemFrame::itrf) {
       s.comments.push_back("Earth-fixed frame of the model: rotation about the inertial z axis by the IAU 2000 Earth");
-      s.comments.push_back("rotation angle of each date (UT1 = TT - 69.184 s), velocities with n_E = 7.292115e-5 rad/s;");
+      s.comments.push_back(
+          "rotation angle of each date (UT1 = TT - 69.184 s), velocities with n_E = 7.292115e-5 rad/s;");
       s.comments.push_back("no precession, nutation or polar motion, so not a realisation of the ITRS");
     }
     s.interpolation = oem::Interpolation::hermite;
@@ -97,8 +98,8 @@ oem::Message trajectory_oem(const Trajectory& tr, const OemExportOptions& option
       if (estimate <= kTargetErrorKm) break;
     }
     s.comments.push_back("HERMITE degree " + std::to_string(s.interpolation_degree) +
-                         ": estimated interpolation error " + error_text(estimate) +
-                         " (against degree " + std::to_string(s.interpolation_degree + 4) + ")");
+                         ": estimated interpolation error " + error_text(estimate) + " (against degree " +
+                         std::to_string(s.interpolation_degree + 4) + ")");
     m.segments.push_back(std::move(s));
   }
   return m;
@@ -120,7 +121,8 @@ std::string creation_date(const char* source_date_epoch, const Epoch& scenario_e
   eraJd2cal(2440587.5, static_cast<double>(seconds / 86400), &year, &month, &day, &fraction);
   const long long s = seconds % 86400;
   char out[40];
-  std::snprintf(out, sizeof out, "%04d-%02d-%02dT%02lld:%02lld:%02lld", year, month, day, s / 3600, s / 60 % 60, s % 60);
+  std::snprintf(out, sizeof out, "%04d-%02d-%02dT%02lld:%02lld:%02lld", year, month, day, s / 3600, s / 60 % 60,
+                s % 60);
   return out;
 }
 

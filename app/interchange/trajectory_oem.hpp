@@ -27,8 +27,8 @@ inline constexpr double kTargetErrorKm = 1e-6;  // 1 mm
 struct OemExportOptions {
   OemFrame frame = OemFrame::gcrf;
   std::string version = "2.0";
-  std::string creation_date;               // UTC, "YYYY-MM-DDThh:mm:ss"
-  std::vector<std::string> comments;       // header comments: title, model, thrust law, tool
+  std::string creation_date;          // UTC, "YYYY-MM-DDThh:mm:ss"
+  std::vector<std::string> comments;  // header comments: title, model, thrust law, tool
 };
 
 // Throws std::invalid_argument for an empty trajectory or a bad version.
