@@ -47,13 +47,29 @@ void append_json_string(std::string& out, const std::string& text) {
 
 std::string utc_text(const Epoch& tt) { return format_epoch_in(TimeScale::utc, tt, 6) + "Z"; }
 
-// The kept samples of one satellite and the error of Cesium's interpolant at every run sample.
-struct Downsampled {
+// One interval of a satellite's position: its run samples [first, last] (the interval's times)
+// and the samples kept to interpolate it, which reach past the interval so that Cesium's window
+// is centred everywhere inside it.
+struct PositionInterval {
+  std::size_t first = 0, last = 0;
   std::vector<std::size_t> kept;
-  int degree = 5;
-  double worst_km = 0.0;
 };
 
+// A satellite's position as Cesium will see it: a Lagrange degree and three intervals (the
+// middle one downsampled, the two ends with every run sample, where a sparse window could not be
+// centred), or one interval with every sample for short runs.
+struct Downsampled {
+  int degree = 5;
+  std::vector<PositionInterval> intervals;
+  double worst_km = 0.0;
+  std::size_t kept() const {
+    std::size_t n = 0;
+    for (const auto& interval : intervals) n += interval.kept.size();
+    return n;
+  }
+};
+
+// Every stride-th sample from 0, and the last.
 std::vector<std::size_t> strided(std::size_t samples, std::size_t stride) {
   std::vector<std::size_t> kept;
   for (std::size_t i = 0; i < samples; i += stride) kept.push_back(i);
@@ -61,14 +77,20 @@ std::vector<std::size_t> strided(std::size_t samples, std::size_t stride) {
   return kept;
 }
 
+std::vector<std::size_t> every(std::size_t first, std::size_t last) {
+  std::vector<std::size_t> kept;
+  for (std::size_t i = first; i <= last; ++i) kept.push_back(i);
+  return kept;
+}
+
 // The largest distance (km) between the Lagrange interpolant of degree d through the kept
 // samples (Cesium's window: for a time after kept sample j, the d + 1 kept samples from
-// j - floor(d / 2), pushed inward at the ends) and the run's position, over all run samples;
-// it stops early once above `limit_km`. The kept samples are evenly strided but for the last, so
-// the weights of a sample depend only on its offset from its window's first sample: they are
-// computed once per offset for the regular windows.
+// j - floor(d / 2), pushed inward at the ends) and the run's position, over the run samples
+// lo..hi; it stops early once above `limit_km`. In an evenly strided window the weights of a
+// sample depend only on its offset from the window's first sample: they are computed once per
+// offset.
 double lagrange_error_km(const Trajectory& tr, std::size_t k, const std::vector<std::size_t>& kept, int degree,
-                         double limit_km) {
+                         std::size_t lo, std::size_t hi, double limit_km) {
   const std::size_t points = std::min<std::size_t>(static_cast<std::size_t>(degree) + 1, kept.size());
   const std::size_t stride = kept.size() > 1 ? kept[1] - kept[0] : 1;
   std::vector<std::vector<double>> cached(stride * points);
@@ -81,18 +103,17 @@ double lagrange_error_km(const Trajectory& tr, std::size_t k, const std::vector<
         if (b != a) w[a] *= (t - tr.t_tu[kept[first + b]]) / (ta - tr.t_tu[kept[first + b]]);
     }
   };
-  const bool last_regular = kept.size() < 2 || kept.back() - kept[kept.size() - 2] == stride;
   std::vector<double> direct;
   double worst = 0.0;
   std::size_t j = 0;  // kept[j] <= i < kept[j + 1]
-  for (std::size_t i = 0; i < tr.samples(); ++i) {
+  for (std::size_t i = lo; i <= hi; ++i) {
     while (j + 1 < kept.size() && kept[j + 1] <= i) ++j;
     if (kept[j] == i) continue;  // Cesium returns a sample as it is
     const std::size_t back = (points - 1) / 2;
     std::size_t first = j >= back ? j - back : 0;
     first = std::min(first, kept.size() - points);
     const std::vector<double>* w = &direct;
-    if (last_regular || first + points < kept.size()) {
+    if (kept[first + points - 1] - kept[first] == stride * (points - 1)) {
       std::vector<double>& slot = cached[i - kept[first]];
       if (slot.empty()) weights_of(first, i, slot);
       w = &slot;
@@ -107,43 +128,68 @@ double lagrange_error_km(const Trajectory& tr, std::size_t k, const std::vector<
   return worst;
 }
 
-Downsampled downsample(const Trajectory& tr, std::size_t k, double error_km) {
+// The three intervals for a stride and degree (one with every sample when the run is too short).
+Downsampled intervals_for(std::size_t samples, std::size_t stride, int degree) {
+  Downsampled d;
+  d.degree = degree;
+  const std::size_t edge = stride * static_cast<std::size_t>(degree);
+  const std::size_t reach = static_cast<std::size_t>(degree);
+  if (stride == 1 || samples <= 4 * edge + 2 * reach) {
+    d.intervals.push_back(PositionInterval{0, samples - 1, every(0, samples - 1)});
+    return d;
+  }
+  const std::size_t a = edge;
+  const std::size_t b = samples - 1 - edge;
+  d.intervals.push_back(PositionInterval{0, a, every(0, a + reach)});
+  d.intervals.push_back(PositionInterval{a, b, strided(samples, stride)});
+  d.intervals.push_back(PositionInterval{b, samples - 1, every(b - reach, samples - 1)});
+  return d;
+}
+
+double error_km(const Trajectory& tr, std::size_t k, const Downsampled& d, double limit_km) {
+  double worst = 0.0;
+  for (const PositionInterval& interval : d.intervals) {
+    worst = std::max(worst, lagrange_error_km(tr, k, interval.kept, d.degree, interval.first, interval.last, limit_km));
+    if (worst > limit_km) break;
+  }
+  return worst;
+}
+
+Downsampled downsample(const Trajectory& tr, std::size_t k, double error_bound_km) {
   // Leave room in the bound for the rounding of the written numbers: positions to 1 m (0.9 m at
   // most), times to 1 ms (under 4 m of orbital motion).
-  const double budget_km = error_km - 0.005;
-  Downsampled best;
-  best.kept = strided(tr.samples(), 1);
-  best.worst_km = 0.0;
+  const double budget_km = error_bound_km - 0.005;
+  Downsampled best = intervals_for(tr.samples(), 1, 5);
   for (const int degree : {5, 7, 9, 11, 13, 15}) {
-    const auto fits = [&](std::size_t stride, double& worst) {
-      worst = lagrange_error_km(tr, k, strided(tr.samples(), stride), degree, budget_km);
-      return worst <= budget_km;
+    const auto fits = [&](std::size_t stride, Downsampled& out) {
+      out = intervals_for(tr.samples(), stride, degree);
+      out.worst_km = error_km(tr, k, out, budget_km);
+      return out.worst_km <= budget_km;
     };
     // Doubling, then bisection between the last stride that fitted and the first that did not.
     std::size_t good = 1;
-    double good_worst = 0.0;
-    double worst = 0.0;
+    Downsampled good_d = intervals_for(tr.samples(), 1, degree);
+    Downsampled trial;
     std::size_t bad = 0;
     for (std::size_t stride = 2; stride < tr.samples(); stride *= 2) {
-      if (!fits(stride, worst)) {
+      if (!fits(stride, trial)) {
         bad = stride;
         break;
       }
       good = stride;
-      good_worst = worst;
+      good_d = trial;
     }
     if (bad == 0) bad = std::max<std::size_t>(good + 1, tr.samples());
     while (bad - good > 1) {
       const std::size_t middle = good + (bad - good) / 2;
-      if (fits(middle, worst)) {
+      if (fits(middle, trial)) {
         good = middle;
-        good_worst = worst;
+        good_d = trial;
       } else {
         bad = middle;
       }
     }
-    std::vector<std::size_t> kept = strided(tr.samples(), good);
-    if (kept.size() < best.kept.size()) best = Downsampled{std::move(kept), degree, good_worst};
+    if (good_d.kept() < best.kept()) best = good_d;
   }
   return best;
 }
@@ -177,7 +223,7 @@ std::string write_czml(const Trajectory& tr, const CzmlOptions& options, CzmlRep
          "\",\"multiplier\":600,\"range\":\"LOOP_STOP\",\"step\":\"SYSTEM_CLOCK_MULTIPLIER\"}}";
   for (std::size_t k = 0; k < tr.satellites; ++k) {
     const Downsampled d = downsample(tr, k, options.error_km);
-    totals.samples_kept += d.kept.size();
+    totals.samples_kept += d.kept();
     totals.worst_error_km = std::max(totals.worst_error_km, d.worst_km);
     const std::string name = satellite_object_name(k);
     const render::Rgb8 colour = render::satellite_colour(k);
@@ -194,20 +240,27 @@ std::string write_czml(const Trajectory& tr, const CzmlOptions& options, CzmlRep
     append_number(out, orbit_s);
     out += ",\"material\":{\"solidColor\":{\"color\":";
     append_rgba(out, colour, 255);
-    out +=
-        "}}},\"position\":{\"referenceFrame\":\"INERTIAL\",\"interpolationAlgorithm\":\"LAGRANGE\","
-        "\"interpolationDegree\":" +
-        std::to_string(d.degree) + ",\"epoch\":\"" + utc_text(start) + "\",\"cartesian\":[";
-    for (std::size_t n = 0; n < d.kept.size(); ++n) {
-      const std::size_t i = d.kept[n];
+    out += "}}},\"position\":[";
+    for (std::size_t n = 0; n < d.intervals.size(); ++n) {
+      const PositionInterval& interval = d.intervals[n];
       if (n > 0) out += ',';
-      append_number(out, rounded((tr.t_tu[i] - tr.t_tu.front()) * units::time_unit_s, 1e-3));
-      for (int axis = 0; axis < 3; ++axis) {
-        out += ',';
-        append_number(out, rounded(tr.position(i, k)[axis] * kMetresPerRe, 1.0));
+      const Epoch from = epoch_plus_tu(tr.epoch, tr.t_tu[interval.first]);
+      const Epoch to = epoch_plus_tu(tr.epoch, tr.t_tu[interval.last]);
+      out += "{\"interval\":\"" + utc_text(from) + "/" + utc_text(to) +
+             "\",\"referenceFrame\":\"INERTIAL\",\"interpolationAlgorithm\":\"LAGRANGE\",\"interpolationDegree\":" +
+             std::to_string(d.degree) + ",\"epoch\":\"" + utc_text(start) + "\",\"cartesian\":[";
+      for (std::size_t m = 0; m < interval.kept.size(); ++m) {
+        const std::size_t i = interval.kept[m];
+        if (m > 0) out += ',';
+        append_number(out, rounded((tr.t_tu[i] - tr.t_tu.front()) * units::time_unit_s, 1e-3));
+        for (int axis = 0; axis < 3; ++axis) {
+          out += ',';
+          append_number(out, rounded(tr.position(i, k)[axis] * kMetresPerRe, 1.0));
+        }
       }
+      out += "]}";
     }
-    out += "]}}";
+    out += "]}";
   }
   for (std::size_t k = 1; k < tr.satellites; ++k) {
     const std::string a = satellite_object_name(0);

@@ -8,8 +8,10 @@
 //     one orbit of satellite 1, in the renderer's colour of that satellite (render/palette.hpp);
 //   - per pair (1, k) "SAT1-SATk": a straight line between the two (its positions reference the
 //     satellites', so Cesium draws it from the same interpolants).
-// Downsampling: each satellite keeps every s-th run sample (and the last), with the Lagrange
-// degree d in {5, 7, ..., 15} and the largest stride s such that the interpolant Cesium builds (the
+// Downsampling: a satellite's position is three CZML intervals: the middle one keeps every s-th
+// run sample (reaching past the interval's ends, so that Cesium's window is centred everywhere in
+// it), the first and last s d samples keep every run sample. The Lagrange degree d in
+// {5, 7, ..., 15} and the largest stride s are chosen such that the interpolant Cesium builds (the
 // d + 1 kept samples around the time, chosen as Cesium's SampledProperty chooses them) is within
 // error_km of the run's position at every run sample; the pair (d, s) with the fewest kept samples
 // wins. Positions are written to 1 m and times to 1 ms (the check keeps 5 m of the bound for that).

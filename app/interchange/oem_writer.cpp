@@ -1,6 +1,9 @@
 #include "app/interchange/oem_writer.hpp"
 
+#include <erfa.h>
+
 #include <charconv>
+#include <cmath>
 #include <stdexcept>
 
 namespace ff::oem {
@@ -43,7 +46,66 @@ void comments(std::string& out, const std::vector<std::string>& lines) {
   }
 }
 
-std::string epoch_text(const Epoch& epoch, TimeScale scale) { return format_epoch_in(scale, epoch, kEpochDecimals); }
+void put_digits(char*& out, long long value, int digits) {
+  for (int k = digits - 1; k >= 0; --k) {
+    out[k] = static_cast<char>('0' + value % 10);
+    value /= 10;
+  }
+  out += digits;
+}
+
+// TT epochs, the bulk of every file formflight writes, without ERFA's general date formatter
+// (eraD2dtf costs several microseconds a call): the day's 0h and the fraction of the day are
+// split exactly, the fraction is rounded to 1 us, and the calendar date of a day is computed
+// once (eraJd2cal) for all its samples. The same rounding as eraD2dtf: to nearest, carrying into
+// the next day.
+std::string tt_text(const Epoch& epoch) {
+  static_assert(kEpochDecimals == 6, "tt_text writes microseconds");
+  constexpr long long kMicrosecondsPerDay = 86400000000LL;
+  const double a = epoch.jd1_tt - 0.5;
+  const double whole_a = std::floor(a);
+  const double whole_b = std::floor(epoch.jd2_tt);
+  double fraction = (a - whole_a) + (epoch.jd2_tt - whole_b);  // in [0, 2)
+  double day = whole_a + whole_b;                              // Julian date of the day's 0h, minus 0.5
+  if (fraction >= 1.0) {
+    fraction -= 1.0;
+    day += 1.0;
+  }
+  long long us = std::llround(fraction * static_cast<double>(kMicrosecondsPerDay));
+  if (us >= kMicrosecondsPerDay) {
+    us -= kMicrosecondsPerDay;
+    day += 1.0;
+  }
+  thread_local double cached_day = -1e300;
+  thread_local int year = 0, month = 0, day_of_month = 0;
+  if (day != cached_day) {
+    double unused = 0.0;
+    if (eraJd2cal(day + 0.5, 0.0, &year, &month, &day_of_month, &unused) != 0 || year < 0 || year > 9999) {
+      throw std::invalid_argument("OEM epoch outside the years 0000..9999");
+    }
+    cached_day = day;
+  }
+  char text[32];
+  char* out = text;
+  put_digits(out, year, 4);
+  *out++ = '-';
+  put_digits(out, month, 2);
+  *out++ = '-';
+  put_digits(out, day_of_month, 2);
+  *out++ = 'T';
+  put_digits(out, us / 3600000000LL, 2);
+  *out++ = ':';
+  put_digits(out, us / 60000000LL % 60, 2);
+  *out++ = ':';
+  put_digits(out, us / 1000000 % 60, 2);
+  *out++ = '.';
+  put_digits(out, us % 1000000, 6);
+  return std::string(text, out);
+}
+
+std::string epoch_text(const Epoch& epoch, TimeScale scale) {
+  return scale == TimeScale::tt ? tt_text(epoch) : format_epoch_in(scale, epoch, kEpochDecimals);
+}
 
 void write_segment(std::string& out, const Segment& s) {
   if (s.object_name.empty()) throw std::invalid_argument("OEM segment without OBJECT_NAME");
