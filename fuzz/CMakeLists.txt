@@ -10,9 +10,11 @@ set(FORMFLIGHT_FUZZ_SECONDS 25 CACHE STRING "Length of each short fuzz run (ctes
 set(FUZZ_SEEDS_scenario ${PROJECT_SOURCE_DIR}/assets/scenarios)
 set(FUZZ_SEEDS_gfc ${PROJECT_SOURCE_DIR}/assets/gravity)
 set(FUZZ_SEEDS_replay ${PROJECT_SOURCE_DIR}/assets/replays)
+set(FUZZ_SEEDS_oem ${PROJECT_SOURCE_DIR}/tests/interop/oem_examples)
 set(FUZZ_MAX_LEN_scenario 4096)
 set(FUZZ_MAX_LEN_gfc 4096)
 set(FUZZ_MAX_LEN_replay 4096)
+set(FUZZ_MAX_LEN_oem 8192)
 
 find_package(GTest REQUIRED)
 file(GLOB fuzz_targets CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/targets/*.cpp)
