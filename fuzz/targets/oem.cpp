@@ -7,9 +7,9 @@
 #include <string_view>
 
 #include "app/interchange/oem_interpolation.hpp"
-#include "fuzz/fuzz_target.hpp"
 #include "app/interchange/oem_reader.hpp"
 #include "app/interchange/oem_writer.hpp"
+#include "fuzz/fuzz_target.hpp"
 #include "sim/epoch.hpp"
 
 FORMFLIGHT_FUZZ_TARGET(oem) {
