@@ -24,6 +24,7 @@
 #include "app/scenario.hpp"
 #include "app/scenario_setup.hpp"
 #include "app/scenario_theory.hpp"
+#include "app/trajectory_output.hpp"
 #include "sim/simulation.hpp"
 #include "sim/units.hpp"
 
@@ -39,6 +40,7 @@ struct RunOptions {
   bool quiet = false;
   bool force = false;
   bool check = false;
+  TrajectoryOutputOptions trajectory;
 };
 
 constexpr const char* kCheckpointName = "checkpoint.ffck";
@@ -170,6 +172,16 @@ int run(const RunOptions& options) {
   if (resuming && !options.out_dir.empty() && options.out_dir != options.resume_dir)
     return bad_input("--out and --resume name different folders");
   if (!resuming && options.out_dir.empty()) return bad_input("--out DIR (or --resume DIR) is required");
+  if (resuming && options.trajectory.any()) {
+    return bad_input(
+        "--oem, --czml and --keep-trajectory need the whole run in memory; they cannot be combined "
+        "with --resume");
+  }
+  try {
+    check_trajectory_outputs(options.trajectory);
+  } catch (const std::invalid_argument& e) {
+    return bad_input(e.what());
+  }
   const std::filesystem::path out_dir(resuming ? options.resume_dir : options.out_dir);
   const auto csv_path = out_dir / "timeseries.csv";
   const auto summary_path = out_dir / "summary.json";
@@ -291,6 +303,15 @@ int run(const RunOptions& options) {
     // Sample k is at exactly k * sample (no accumulated sum); the last one at the duration.
     Progress progress("run " + scenario.path.filename().string(), duration, "tu", options.quiet);
     std::string status = "ok";
+    std::optional<Trajectory> trajectory;
+    if (options.trajectory.any()) {
+      trajectory.emplace();
+      trajectory->epoch = setup.gravity.epoch;
+      const auto expected = static_cast<std::size_t>(std::min(duration / sample + 2.0, 1e8));
+      trajectory->t_tu.reserve(expected);
+      trajectory->r.reserve(expected * n);
+      trajectory->v.reserve(expected * n);
+    }
     for (long long k = progress_state.next_sample;; ++k) {
       const double t = std::min(static_cast<double>(k) * sample, duration);
       const RunStatus sim_status = sim->advance_to(t);
@@ -307,6 +328,7 @@ int run(const RunOptions& options) {
         }
         append_timeseries_row(block, d);
         stats.add(d);
+        if (trajectory) trajectory->add(sim->state());
       }
       if (block.size() >= kCsvBlockBytes) {
         csv->write(block);
@@ -332,6 +354,16 @@ int run(const RunOptions& options) {
     // then the checkpoint goes (a kill in between resumes and writes the same files again).
     csv->write(block);
     csv->sync();
+    if (trajectory) {
+      try {
+        write_trajectory_files(
+            *trajectory, options.trajectory,
+            trajectory_comments(scenario.title, sim->forces().description(), thrust_law(setup.thrust)), scenario.title,
+            out_dir);
+      } catch (const std::invalid_argument& e) {
+        return bad_input(e.what());
+      }
+    }
     const RunEnd end = run_end(*sim, status);
     write_file_atomically(summary_path, summary_json(scenario, *sim, end, pair_summaries(stats, setup), wall_now(),
                                                      stats.samples(), stats.last_time_tu()));
@@ -383,6 +415,7 @@ void add_run_command(CLI::App& root, int& exit_code) {
   cmd->add_flag("--check", options->check,
                 "rerun at a 100 times tighter tolerance and with the other integrator; report how far theta, "
                 "etilde and the events moved (DIR/check.json; exit 4 when not converged)");
+  add_trajectory_options(*cmd, options->trajectory, true);
   cmd->callback([options, &exit_code] { exit_code = run(*options); });
 }
 

@@ -33,14 +33,15 @@ Scenario parse_scenario(std::string_view text, const std::string& source_name, c
       s.title = *title;
     });
     source.attempt([&] { s.formation = read_formation(source, top.table("formation")); });
-    source.attempt([&] {
-      if (const toml::node* satellites = top.find("satellite")) {
-        s.overrides =
-            read_satellites(source, source.array(*satellites, "satellite ([[satellite]] tables)"), s.formation);
-      }
-    });
+    // The model first: satellites started from an OEM need its epoch.
     const bool model_read =
         source.attempt([&] { s.gravity = read_model(source, top.table("model"), base_dir, asset_dir, s.field_name); });
+    source.attempt([&] {
+      if (const toml::node* satellites = top.find("satellite")) {
+        s.overrides = read_satellites(source, source.array(*satellites, "satellite ([[satellite]] tables)"),
+                                      s.formation, s.gravity.epoch, base_dir);
+      }
+    });
     source.attempt([&] { s.thrust = read_thrust(source, top.table("thrust"), s.formation.satellites); });
     source.attempt([&] { s.integrator = read_integrator(source, top.table("integrator")); });
     const bool run_read = source.attempt([&] { s.run = read_run(source, top.table("run")); });
