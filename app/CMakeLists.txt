@@ -15,7 +15,8 @@ target_link_libraries(formflight_app_core PUBLIC formflight_sim formflight_rende
 add_executable(formflight main.cpp)
 # The binary sits at the top of the build tree: ./build/formflight.
 set_target_properties(formflight PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(formflight PRIVATE formflight_app_core)
+add_subdirectory(sweep)
+target_link_libraries(formflight PRIVATE formflight_app_core formflight_sweep)
 
 # `formflight paper` draws its figures with PLplot's cairo drivers (Debian libplplot-dev, plplot-driver-cairo).
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)

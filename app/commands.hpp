@@ -6,6 +6,9 @@
 
 namespace ff {
 
+// The version `--version` prints and campaign manifests record.
+inline constexpr const char* kFormflightVersion = "0.1.0";
+
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
@@ -18,6 +21,8 @@ void add_bench_command(CLI::App& root, int& exit_code);
 void add_paper_command(CLI::App& root, int& exit_code);
 void add_replay_command(CLI::App& root, int& exit_code);
 void add_live_command(CLI::App& root, int& exit_code);
+// `formflight sweep` (app/sweep/): campaigns of runs.
+void add_sweep_command(CLI::App& root, int& exit_code);
 // `formflight bench live` (app/live_bench.cpp), added to the `bench` subcommand.
 void add_live_bench_command(CLI::App& bench, int& exit_code);
 

@@ -1,13 +1,14 @@
 // formflight: simulate and show satellite formation flight held together by weak thrusters.
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "app/commands.hpp"
 
 int main(int argc, char** argv) {
   CLI::App root{"formflight: quasi-satellite formation flight with weak thrusters (Mikkola & Prioroc)"};
   root.require_subcommand(1);
-  root.set_version_flag("--version", "formflight 0.1.0");
+  root.set_version_flag("--version", std::string("formflight ") + ff::kFormflightVersion);
   int exit_code = ff::kExitOk;
   ff::add_run_command(root, exit_code);
   ff::add_theory_command(root, exit_code);
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   ff::add_paper_command(root, exit_code);
   ff::add_replay_command(root, exit_code);
   ff::add_live_command(root, exit_code);
+  ff::add_sweep_command(root, exit_code);
   ff::add_live_bench_command(*root.get_subcommand("bench"), exit_code);
   try {
     root.parse(argc, argv);

@@ -18,6 +18,13 @@ Scenario parse_scenario(std::string_view text, const std::string& source_name, c
   } catch (const toml::parse_error& e) {
     source.fail(position_of(e.source().begin), std::string(e.description()));
   }
+  return read_scenario(root, source_name, base_dir, asset_dir);
+}
+
+Scenario read_scenario(const toml::table& root, const std::string& source_name, const std::filesystem::path& base_dir,
+                       const std::filesystem::path& asset_dir) {
+  using namespace scenario_toml;
+  const Source source(source_name);
   const TableReader top(source, root, "", Position{},
                         {"title", "model", "thrust", "formation", "satellite", "integrator", "run"});
   Scenario s;

@@ -6,6 +6,8 @@
 #include <string_view>
 #include <vector>
 
+#include <toml++/toml.h>
+
 #include "sim/formation.hpp"
 #include "sim/model_config.hpp"
 #include "sim/source_error.hpp"
@@ -46,5 +48,11 @@ Scenario load_scenario(const std::filesystem::path& file, const std::filesystem:
 // Same, from text; source_name is used in messages and relative paths resolve against base_dir.
 Scenario parse_scenario(std::string_view text, const std::string& source_name, const std::filesystem::path& base_dir,
                         const std::filesystem::path& asset_dir);
+
+// Same, from a parsed document (a campaign edits a base scenario's document and reads each run
+// with this, so that a run is exactly what `formflight run` would accept). Values that carry a
+// source position are reported there; values without one (inserted by an edit) at 1:1.
+Scenario read_scenario(const toml::table& root, const std::string& source_name, const std::filesystem::path& base_dir,
+                       const std::filesystem::path& asset_dir);
 
 }  // namespace ff

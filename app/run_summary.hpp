@@ -1,0 +1,17 @@
+#pragma once
+// summary.json of a run (docs/OUTPUTS.md), shared by `formflight run` and the runs of a campaign.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "app/run_statistics.hpp"
+#include "app/scenario.hpp"
+#include "sim/simulation.hpp"
+
+namespace ff {
+
+std::string summary_json(const Scenario& scenario, const Simulation& sim, const std::string& status,
+                         const std::vector<PairSummary>& pairs, double wall_seconds, std::size_t samples,
+                         double t_end_tu);
+
+}  // namespace ff
