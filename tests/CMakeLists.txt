@@ -63,3 +63,20 @@ if(FORMFLIGHT_CLANG_FORMAT)
 elseif(FORMFLIGHT_REQUIRE_E2E)
   message(FATAL_ERROR "FORMFLIGHT_REQUIRE_E2E: clang-format not found (tools/setup.sh --tests installs it)")
 endif()
+
+# Campaigns (app/sweep/): tests/sweep/test_*.cpp link the sweep library. The Slurm and GNU
+# parallel tests start external programs (a real single-node cluster): label "cluster".
+file(GLOB FORMFLIGHT_SWEEP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sweep/test_*.cpp)
+foreach(source IN LISTS FORMFLIGHT_SWEEP_TESTS)
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE formflight_test_support formflight_sweep)
+  add_dependencies(${name} formflight)
+  add_test(NAME ${name} COMMAND ${name})
+  if(name MATCHES "cluster")
+    set_tests_properties(${name} PROPERTIES LABELS cluster TIMEOUT 600
+                         ENVIRONMENT "FORMFLIGHT_SLURM_CLUSTER_SCRIPT=${PROJECT_SOURCE_DIR}/tools/slurm_test_cluster.sh")
+  else()
+    set_tests_properties(${name} PROPERTIES LABELS fast TIMEOUT 300)
+  endif()
+endforeach()

@@ -27,5 +27,5 @@ fi
 # (docs/RELIABILITY.md, "Sanitizers and CI"). Every other ASan and UBSan check is on.
 export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-ctest --test-dir "$dir" -LE 'long|fuzz|lint' --output-on-failure -j1
+ctest --test-dir "$dir" -LE 'long|fuzz|lint|cluster' --output-on-failure -j1
 ctest --test-dir "$dir" -L fuzz --output-on-failure -j"$jobs"

@@ -4,7 +4,8 @@
 # Usage: bash tools/setup.sh            (from the repository root, as root or with sudo)
 #        bash tools/setup.sh --tests    also what only the tests need: the live mode's end-to-end
 #                                       tests (Chromium, Xvfb), the sanitizer/fuzz build (clang), the
-#                                       style check (clang-format),
+#                                       style check (clang-format), the campaign cluster tests
+#                                       (slurm-wlm, munge, GNU parallel),
 #                                       and a configuration that requires the end-to-end tests
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,7 +27,7 @@ case "${1:-}" in
   *) echo "setup: unknown option '$1' (usage: bash tools/setup.sh [--tests])" >&2; exit 2 ;;
 esac
 if [ "$with_tests" = 1 ]; then
-  packages+=(python3 chromium chromium-driver xvfb xauth xdotool clang libclang-rt-14-dev clang-format)
+  packages+=(python3 chromium chromium-driver xvfb xauth xdotool clang libclang-rt-14-dev clang-format slurm-wlm munge parallel)
 fi
 
 missing=()
