@@ -4,7 +4,8 @@
 #                                                DIR (DIR/slurm.conf; export SLURM_CONF=DIR/slurm.conf)
 #   bash tools/slurm_test_cluster.sh stop DIR    stops them (by the pid files in DIR)
 # Needs root and Debian's slurm-wlm and munge (tools/setup.sh --tests). munged wants /run/munge
-# and its key and log folders owned by the munge user; slurmd is named by `hostname`; in a
+# and its key and log folders owned by the munge user (every folder above DIR must be
+# searchable by that user); slurmd is named by `hostname`; in a
 # container without cgroups proctrack/linuxproc and task/none work as root.
 set -euo pipefail
 action=${1:?usage: slurm_test_cluster.sh start|stop DIR}

@@ -37,6 +37,9 @@ TEST_F(Cluster, SlurmJobArrayGivesTheLocalEngineBytes) {
   ASSERT_EQ(::geteuid(), 0u) << "the test cluster's daemons need root";
   const auto cluster = *dir_ / "cluster";
   std::filesystem::create_directories(cluster);
+  // munged (running as the munge user) must reach its folders inside the test's folder.
+  std::filesystem::permissions(dir_->path(), std::filesystem::perms::group_exec | std::filesystem::perms::others_exec,
+                               std::filesystem::perm_options::add);
   const std::string start = "bash " + quoted(script) + " start " + quoted(cluster) + " >" + quoted(*dir_ / "c.log") + " 2>&1";
   const int started = std::system(start.c_str());
   struct Stop {
@@ -74,7 +77,7 @@ TEST_F(Cluster, GnuParallelGivesTheLocalEngineBytes) {
   ASSERT_EQ(parallel.exit_code, 0) << parallel.err;
   EXPECT_EQ(campaign_outputs(*dir_ / "parallel"), campaign_outputs(*dir_ / "local"));
   // A perturbed campaign differs (the comparison is live).
-  write_text(*dir_ / "other.toml", dozen_runs_sweep(3) + "escape_km = 100.0\n");
+  write_text(*dir_ / "other.toml", "escape_km = 100.0\n" + dozen_runs_sweep(3));
   const auto other = run_formflight("sweep " + quoted(*dir_ / "other.toml") + " --out " + quoted(*dir_ / "other") +
                                     " --engine parallel --jobs 2 --quiet");
   ASSERT_EQ(other.exit_code, 0) << other.err;
