@@ -26,7 +26,7 @@ Scenario read_scenario(const toml::table& root, const std::string& source_name, 
   using namespace scenario_toml;
   const Source source(source_name);
   const TableReader top(source, root, "", Position{},
-                        {"title", "model", "thrust", "formation", "satellite", "integrator", "run"});
+                        {"title", "model", "thrust", "formation", "satellite", "integrator", "run", "schedule"});
   Scenario s;
   const auto title = top.string("title");
   if (!title) top.fail_header("missing required key 'title' (a one-line description of the scenario)");
@@ -41,6 +41,9 @@ Scenario read_scenario(const toml::table& root, const std::string& source_name, 
   s.thrust = read_thrust(source, top.table("thrust"), s.formation.satellites);
   s.integrator = read_integrator(source, top.table("integrator"));
   s.run = read_run(source, top.table("run"));
+  if (const toml::node* schedule = top.find("schedule"))
+    s.schedule = read_schedule(source, source.array(*schedule, "schedule ([[schedule]] tables)"),
+                               s.formation.satellites, s.run.duration_tu);
   return s;
 }
 

@@ -10,6 +10,7 @@
 
 #include "sim/formation.hpp"
 #include "sim/model_config.hpp"
+#include "sim/parameter_change.hpp"
 #include "sim/source_error.hpp"
 
 namespace ff {
@@ -34,6 +35,7 @@ struct Scenario {
   std::vector<SatelliteOverride> overrides;
   IntegratorConfig integrator;
   RunConfig run;
+  std::vector<TimedChange> schedule;  // [[schedule]]: changes at planned times
 };
 
 // A user error in a scenario file; what() is "FILE:LINE:COL: message".

@@ -17,6 +17,7 @@ SimulationSetup simulation_setup(const Scenario& scenario) {
   setup.method = scenario.integrator.method;
   setup.options.tolerance = scenario.integrator.tolerance;
   setup.options.output_step_tu = scenario.run.sample_tu;
+  setup.schedule = scenario.schedule;
   return setup;
 }
 

@@ -29,6 +29,14 @@ struct ParameterChange {
   bool empty() const { return !thrust_terms && thrusters.empty() && !gravity; }
 };
 
+// A change planned before the run (a scenario's [[schedule]]): Simulation::advance_to stops the
+// integrator exactly at t_tu, applies the change and restarts from the state there, so no step
+// crosses the discontinuity.
+struct TimedChange {
+  double t_tu = 0.0;  // > the start time
+  ParameterChange change;
+};
+
 // Throws std::invalid_argument, naming the problem, when `change` cannot be applied to a run of
 // `satellites` satellites described by `gravity` and `thrust`: a power n = 0 (a constant potential
 // exerts no force), a power given twice, a non-finite power or coefficient, a law the thrust's

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "sim/acceleration.hpp"
 #include "sim/force_model.hpp"
@@ -22,6 +23,9 @@ struct SimulationSetup {
   FormationState initial;
   std::string method;  // empty: the default integrator
   IntegratorOptions options;
+  // Changes at planned times, in increasing t_tu (Simulation throws std::invalid_argument
+  // otherwise); each is checked like apply's (check_change) when the Simulation is built.
+  std::vector<TimedChange> schedule;
 };
 
 class Simulation {
@@ -29,7 +33,10 @@ class Simulation {
   explicit Simulation(const SimulationSetup& setup);
 
   // Advances to exactly t_tu (>= the current time). On a physical event the state is the last
-  // good one and the status says which event; later calls return the same status.
+  // good one and the status says which event; later calls return the same status. A scheduled
+  // change at T <= t_tu not yet applied is applied on the way: the run is advanced to exactly T,
+  // the change applied as by apply(), and the run continued (a change at T = t_tu is in force
+  // when this returns).
   RunStatus advance_to(double t_tu);
   // Applies `change` at the current time (state().t_tu): rebuilds the force model with the new
   // parameters and restarts the integrator from the current state (Integrator::restart, which
@@ -57,12 +64,15 @@ class Simulation {
   void load(StateReader& in);
 
  private:
+  // The force model for new parameters (validated first; nothing changes when it throws).
+  void set_parameters(const ParameterChange& change);
   SimulationSetup setup_;
   std::unique_ptr<ForceSum> forces_;
   Acceleration acceleration_;
   std::unique_ptr<Integrator> integrator_;
   FormationState state_;
   RunStatus status_ = RunStatus::ok;
+  std::size_t next_change_ = 0;  // setup_.schedule[next_change_] is the next change to apply
 };
 
 }  // namespace ff

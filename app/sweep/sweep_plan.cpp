@@ -55,7 +55,8 @@ std::vector<std::string> split_key(const std::string& key) {
 }
 
 // Writes `value` at the dotted `key` of `root`, making the tables on the way. "satellite.K.name"
-// is key `name` of the [[satellite]] table with index = K (appended when the base has none).
+// is key `name` of the [[satellite]] table with index = K (appended when the base has none),
+// "schedule.K.name" key `name` of the base's K-th [[schedule]] table.
 // Returns an error message, or "" on success.
 std::string set_key(toml::table& root, const std::string& key, const toml::node& value) {
   const std::vector<std::string> parts = split_key(key);
@@ -63,20 +64,27 @@ std::string set_key(toml::table& root, const std::string& key, const toml::node&
     if (p.empty()) return "'" + key + "' is not a dotted scenario key (e.g. thrust.epsilon)";
   toml::table* table = &root;
   std::size_t next = 0;
-  if (parts.size() == 3 && parts[0] == "satellite") {
+  if (parts.size() == 3 && (parts[0] == "satellite" || parts[0] == "schedule")) {
     char* end = nullptr;
     const long long index = std::strtoll(parts[1].c_str(), &end, 10);
-    if (*end != '\0' || index < 1) return "'" + key + "': satellite.K.key needs a satellite index K >= 1";
-    if (!root.contains("satellite")) root.insert("satellite", toml::array{});
-    toml::array* list = root.get("satellite")->as_array();
-    if (list == nullptr) return "'" + key + "': the base's 'satellite' is not an array of tables";
+    if (*end != '\0' || index < 1) return "'" + key + "': " + parts[0] + ".K.key needs a number K >= 1";
+    if (!root.contains(parts[0])) root.insert(parts[0], toml::array{});
+    toml::array* list = root.get(parts[0])->as_array();
+    if (list == nullptr) return "'" + key + "': the base's '" + parts[0] + "' is not an array of tables";
     table = nullptr;
-    for (auto& node : *list)
-      if (auto* t = node.as_table())
-        if (auto i = (*t)["index"].value<long long>(); i && *i == index) table = t;
-    if (table == nullptr) {
-      list->push_back(toml::table{{"index", index}});
-      table = list->back().as_table();
+    if (parts[0] == "satellite") {  // by its index key, appended when the base has none
+      for (auto& node : *list)
+        if (auto* t = node.as_table())
+          if (auto i = (*t)["index"].value<long long>(); i && *i == index) table = t;
+      if (table == nullptr) {
+        list->push_back(toml::table{{"index", index}});
+        table = list->back().as_table();
+      }
+    } else {  // the K-th [[schedule]] table of the base
+      if (static_cast<std::size_t>(index) > list->size())
+        return "'" + key + "': the base scenario has " + std::to_string(list->size()) + " [[schedule]] tables";
+      table = list->get(static_cast<std::size_t>(index - 1))->as_table();
+      if (table == nullptr) return "'" + key + "': not a table in the base scenario";
     }
     next = 2;
   }

@@ -172,13 +172,21 @@ Figure status_figure(const CampaignResults& results, const MapAxis& x, const Map
 }  // namespace
 
 std::string results_csv(const CampaignResults& results) {
+  // Appended piece by piece (GCC 12 warns falsely, -Wrestrict, about "," + std::string at -O2).
+  const auto cell = [](std::string& out, const std::string& text) {
+    out += ',';
+    out += text;
+  };
   std::string out = "index,seed";
-  for (const auto& key : results.keys) out += "," + csv_cell(key);
-  out += "," + metrics_header() + "\n";
+  for (const auto& key : results.keys) cell(out, csv_cell(key));
+  cell(out, metrics_header());
+  out += '\n';
   for (const ResultRow& row : results.rows) {
-    out += std::to_string(row.index) + "," + std::to_string(row.seed);
-    for (std::size_t c = 0; c < results.keys.size(); ++c) out += "," + csv_cell(value_text(*row.values.get(c)));
-    out += "," + row.metrics + "\n";
+    out += std::to_string(row.index);
+    cell(out, std::to_string(row.seed));
+    for (std::size_t c = 0; c < results.keys.size(); ++c) cell(out, csv_cell(value_text(*row.values.get(c))));
+    cell(out, row.metrics);
+    out += '\n';
   }
   return out;
 }

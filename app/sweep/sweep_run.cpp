@@ -109,13 +109,16 @@ std::string metrics_header() {
 }
 
 std::string metrics_cells(const RunMetrics& m) {
-  std::string out = m.status + "," + m.sim_status;
+  std::string out = m.status;
+  out += ',';
+  out += m.sim_status;
   for (double x : {m.t_end_tu, m.theta_amplitude_rad, m.theta_period_tu, m.theta_period_analytic_tu, m.distance_min_km,
                    m.distance_max_km, m.delta_v_mps_per_year}) {
     out += ',';
     append_number(out, x);
   }
-  out += "," + std::to_string(m.steps);
+  out += ',';
+  out += std::to_string(m.steps);
   return out;
 }
 

@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# The campaign benchmarks of docs/PERFORMANCE.md ("Campaigns"): overhead per run, --jobs 2
+# against --jobs 1 on 100 short runs, Slurm runs per minute at chunk sizes 1, 10 and 50 (with
+# the single-node test cluster of tools/slurm_test_cluster.sh; needs root), and plan building
+# for 1e5 runs. Prints one line per measurement.
+# Usage: bash tools/bench_sweep.sh [--no-slurm]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+slurm=1
+[ "${1:-}" = --no-slurm ] && slurm=0
+ff=$(pwd)/build/formflight
+work=$(mktemp -d)
+trap 'bash tools/slurm_test_cluster.sh stop "$work/cluster" >/dev/null 2>&1 || true; rm -rf "$work"' EXIT
+base=$(pwd)/assets/scenarios/tandem.toml
+echo "== machine: $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
+
+sweep() {  # sweep NAME RUNS DURATION_TU CHUNK
+  cat > "$work/$1.toml" <<TOML
+base = "$base"
+samples = $2
+chunk_size = $4
+max_runs = 1000000
+[[axis]]
+key = "thrust.direction_noise"
+uniform = [0.0, 0.1]
+[[axis]]
+key = "run.duration_tu"
+values = [$3]
+[[axis]]
+key = "run.sample_tu"
+values = [0.5]
+TOML
+}
+seconds() { local t0 t1; t0=$(date +%s.%N); "$@" >/dev/null 2>&1 || true; t1=$(date +%s.%N); echo "$t1 - $t0" | bc -l; }
+run_seconds() {  # the sum of the runs' own wall_seconds
+  cat "$1"/runs/*/summary.json | sed -n 's/.*"wall_seconds": \(.*\),*/\1/p' | tr -d ',' | paste -sd+ | bc -l
+}
+
+# Overhead: 100 runs of 1 tu (2 samples): campaign wall time minus the runs' own time.
+sweep tiny 100 1.0 10
+wall=$(seconds "$ff" sweep "$work/tiny.toml" --out "$work/tiny" --jobs 1 --quiet)
+runs=$(run_seconds "$work/tiny")
+printf 'overhead: 100 runs of 1 tu, --jobs 1: wall %.2f s, runs %.2f s, overhead %.1f ms per run\n' \
+  "$wall" "$runs" "$(echo "($wall - $runs) * 10" | bc -l)"
+
+# Scaling: 100 runs of 100 tu, --jobs 1 and --jobs 2.
+sweep short 100 100.0 10
+w1=$(seconds "$ff" sweep "$work/short.toml" --out "$work/j1" --jobs 1 --quiet)
+w2=$(seconds "$ff" sweep "$work/short.toml" --out "$work/j2" --jobs 2 --quiet)
+cmp -s "$work/j1/results.csv" "$work/j2/results.csv" && same=identical || same=DIFFERENT
+printf 'jobs: 100 runs of 100 tu: --jobs 1 %.2f s, --jobs 2 %.2f s, ratio %.2f (results.csv %s)\n' \
+  "$w1" "$w2" "$(echo "$w2 / $w1" | bc -l)" "$same"
+
+# Plan for 1e5 runs: plan building and checking, plan.json and manifest header (the slurm
+# engine without a cluster stops at sbatch, after the plan is written).
+sweep big 100000 1.0 1000
+wp=$(seconds env SLURM_CONF=/nonexistent "$ff" sweep "$work/big.toml" --out "$work/big" --engine slurm --no-wait --quiet)
+printf 'plan: 1e5 runs: %.1f s to build, check and write; plan.json %s bytes\n' "$wp" "$(stat -c %s "$work/big/plan.json")"
+# Collect over 1000 finished runs (collect reads one row file per run; it grows linearly).
+wc1=$(seconds "$ff" sweep collect "$work/j1" --quiet)
+printf 'collect: 100 runs %.2f s (results.csv, 6 maps, reports)\n' "$wc1"
+
+if [ "$slurm" = 1 ]; then
+  mkdir -p "$work/cluster"
+  bash tools/slurm_test_cluster.sh start "$work/cluster" >/dev/null
+  export SLURM_CONF="$work/cluster/slurm.conf"
+  for chunk in 1 10 50; do
+    sweep "s$chunk" 100 1.0 "$chunk"
+    w=$(seconds "$ff" sweep "$work/s$chunk.toml" --out "$work/s$chunk" --engine slurm --quiet)
+    cmp -s "$work/s$chunk/results.csv" "$work/s1/results.csv" && same=identical || same=DIFFERENT
+    printf 'slurm: 100 runs of 1 tu, chunk %d: %.1f s, %.0f runs per minute (results.csv %s to chunk 1)\n' \
+      "$chunk" "$w" "$(echo "6000 / $w" | bc -l)" "$same"
+  done
+fi
