@@ -19,7 +19,7 @@ void read_switches(const TableReader& t, std::string_view key, bool on, int sate
 }  // namespace
 
 std::vector<TimedChange> read_schedule(const Source& source, const toml::array& schedule, int satellites,
-                                           double duration_tu) {
+                                       double duration_tu) {
   std::vector<TimedChange> out;
   for (std::size_t k = 0; k < schedule.size(); ++k) {
     const toml::table& table = source.table(*schedule.get(k), "schedule ([[schedule]] tables)");

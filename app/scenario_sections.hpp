@@ -42,7 +42,7 @@ RunConfig read_run(const Source& source, const toml::table* table);
 
 // [[schedule]] tables, for a formation of `satellites` satellites and a run of duration_tu.
 std::vector<TimedChange> read_schedule(const Source& source, const toml::array& schedule, int satellites,
-                                           double duration_tu);
+                                       double duration_tu);
 
 // The table to read: `table` itself, or an empty table (with its header at 1:1) when absent.
 const toml::table& table_or_empty(const toml::table* table);

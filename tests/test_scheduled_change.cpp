@@ -11,10 +11,10 @@ namespace ff {
 namespace {
 
 SimulationSetup triangle_setup(const std::string& method) {
-  const Scenario s = parse_scenario(
-      "title = \"t\"\n[formation]\nsatellites = 3\n[thrust]\nepsilon = 1e-6\n[integrator]\nmethod = \"" + method +
-          "\"\n[run]\nduration_tu = 400.0\nsample_tu = 10.0\n",
-      "t.toml", ".", FORMFLIGHT_ASSET_DIR);
+  const Scenario s =
+      parse_scenario("title = \"t\"\n[formation]\nsatellites = 3\n[thrust]\nepsilon = 1e-6\n[integrator]\nmethod = \"" +
+                         method + "\"\n[run]\nduration_tu = 400.0\nsample_tu = 10.0\n",
+                     "t.toml", ".", FORMFLIGHT_ASSET_DIR);
   return simulation_setup(s);
 }
 
@@ -97,7 +97,8 @@ TEST(ScheduledChange, ScenarioKeyAndItsErrors) {
             "s.toml:7:9: schedule.at_tu: must be inside the run, 0 < at_tu < 400, got 500");
   EXPECT_EQ(error("[[schedule]]\nat_tu = 100.0\nthrusters_off = [4]\n"),
             "s.toml:8:18: schedule.thrusters_off: must be in [1, 3], got 4");
-  EXPECT_EQ(error("[[schedule]]\nat_tu = 100.0\n"), "s.toml:6:1: [schedule]: a [[schedule]] table needs thrusters_off or thrusters_on");
+  EXPECT_EQ(error("[[schedule]]\nat_tu = 100.0\n"),
+            "s.toml:6:1: [schedule]: a [[schedule]] table needs thrusters_off or thrusters_on");
 }
 
 }  // namespace

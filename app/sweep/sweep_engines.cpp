@@ -75,7 +75,8 @@ long long run_slurm(const Campaign& campaign, const EngineOptions& options) {
   std::filesystem::create_directories(slurm_dir, ec);
   if (ec) throw IoError("cannot create " + slurm_dir.string() + ": " + ec.message());
   std::string script = "#!/bin/sh\n#SBATCH --job-name=formflight-sweep\n";
-  script += "#SBATCH --array=" + array_ranges(chunks) + (slurm.throttle > 0 ? "%" + std::to_string(slurm.throttle) : "") + "\n";
+  script += "#SBATCH --array=" + array_ranges(chunks) +
+            (slurm.throttle > 0 ? "%" + std::to_string(slurm.throttle) : "") + "\n";
   script += "#SBATCH --output=" + dir + "/slurm/chunk-%a.out\n";
   script += "#SBATCH --time=" + slurm.time_limit + "\n#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=1\n";
   if (!slurm.partition.empty()) script += "#SBATCH --partition=" + slurm.partition + "\n";
@@ -88,8 +89,7 @@ long long run_slurm(const Campaign& campaign, const EngineOptions& options) {
   if (options.wait) argv.push_back("--wait");
   argv.push_back(script_path.string());
   if (!options.quiet)
-    std::fprintf(stderr, "formflight sweep: submitting %zu chunks to Slurm (%s)\n", chunks.size(),
-                 script_path.c_str());
+    std::fprintf(stderr, "formflight sweep: submitting %zu chunks to Slurm (%s)\n", chunks.size(), script_path.c_str());
   const ChildRun submitted = run_child(argv);
   std::string job = submitted.stdout_text;
   while (!job.empty() && (job.back() == '\n' || job.back() == '\r')) job.pop_back();

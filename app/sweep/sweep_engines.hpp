@@ -15,8 +15,8 @@ namespace ff::sweep {
 struct EngineOptions {
   int jobs = 1;
   bool quiet = false;
-  bool wait = true;           // slurm: sbatch --wait
-  std::string sshloginfile;   // parallel: hosts (empty: this machine only)
+  bool wait = true;          // slurm: sbatch --wait
+  std::string sshloginfile;  // parallel: hosts (empty: this machine only)
 };
 
 // Each returns the number of pending runs it could not finish (failed or not run).

@@ -208,15 +208,16 @@ Plan build_plan(const PlanContext& context) {
     if (runs > static_cast<double>(spec.max_runs)) {
       const SourcePosition at = spec.axes.front().at;
       throw SweepError(spec.file.string(), at.line, at.column,
-                       "the sweep has " + format_number(runs) + " runs, more than max_runs = " +
-                           std::to_string(spec.max_runs) + " (set max_runs, at most " + std::to_string(kMaxRunsLimit) +
-                           ", or use fewer values)");
+                       "the sweep has " + format_number(runs) +
+                           " runs, more than max_runs = " + std::to_string(spec.max_runs) + " (set max_runs, at most " +
+                           std::to_string(kMaxRunsLimit) + ", or use fewer values)");
     }
     count = static_cast<long long>(runs);
   }
   if (spec.table && count > spec.max_runs)
-    throw SweepError(spec.table->path.string(), 1, 1,
-                     "the table has " + std::to_string(count) + " runs, more than max_runs = " + std::to_string(spec.max_runs));
+    throw SweepError(
+        spec.table->path.string(), 1, 1,
+        "the table has " + std::to_string(count) + " runs, more than max_runs = " + std::to_string(spec.max_runs));
 
   const auto grid_value = [](const Axis& axis, long long k) -> toml::array {
     toml::array out;
@@ -226,7 +227,8 @@ Plan build_plan(const PlanContext& context) {
     }
     const double f = axis.count == 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(axis.count - 1);
     double x = 0;
-    if (axis.kind == AxisKind::linspace) x = k == axis.count - 1 ? axis.second : axis.first + (axis.second - axis.first) * f;
+    if (axis.kind == AxisKind::linspace)
+      x = k == axis.count - 1 ? axis.second : axis.first + (axis.second - axis.first) * f;
     if (axis.kind == AxisKind::logspace) {
       const double l0 = std::log10(axis.first), l1 = std::log10(axis.second);
       x = k == 0 ? axis.first : k == axis.count - 1 ? axis.second : std::pow(10.0, l0 + (l1 - l0) * f);

@@ -23,8 +23,8 @@ namespace ff::sweep {
 
 struct PlannedRun {
   long long index = 0;
-  std::uint64_t seed = 0;  // the derived run seed
-  toml::array values;      // one per plan column (Plan::keys)
+  std::uint64_t seed = 0;           // the derived run seed
+  toml::array values;               // one per plan column (Plan::keys)
   std::uint64_t scenario_hash = 0;  // FNV-1a 64 of the run's scenario document as toml++ writes it
 };
 

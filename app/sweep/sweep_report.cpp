@@ -60,11 +60,11 @@ double number_or_nan(const std::string& text) {
 
 const std::vector<std::string>& status_names() {
   static const std::vector<std::string> names{"bounded", "escaped", "collided", "impact", "integration_failed",
-                                              "failed", "missing"};
+                                              "failed",  "missing"};
   return names;
 }
 
-const Rgb kPalette[] = {{31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {148, 103, 189},
+const Rgb kPalette[] = {{31, 119, 180}, {214, 39, 40},  {44, 160, 44},   {148, 103, 189},
                         {255, 127, 14}, {23, 190, 207}, {127, 127, 127}, {188, 189, 34}};
 
 struct MapAxis {
@@ -110,11 +110,12 @@ std::vector<Figure> line_figures(const CampaignResults& results, const MapAxis& 
     const char* label;
     const char* overlay;  // a theory column drawn dashed, or nullptr
   };
-  const Metric metrics[] = {{"theta_amplitude_rad", "theta amplitude (rad)", nullptr},
-                            {"theta_period_tu", "theta period (tu); dashed: averaged theory", "theta_period_analytic_tu"},
-                            {"distance_min_km", "minimum separation (km)", nullptr},
-                            {"distance_max_km", "maximum separation (km)", nullptr},
-                            {"delta_v_mps_per_year", "thrust delta-v (m/s per year)", nullptr}};
+  const Metric metrics[] = {
+      {"theta_amplitude_rad", "theta amplitude (rad)", nullptr},
+      {"theta_period_tu", "theta period (tu); dashed: averaged theory", "theta_period_analytic_tu"},
+      {"distance_min_km", "minimum separation (km)", nullptr},
+      {"distance_max_km", "maximum separation (km)", nullptr},
+      {"delta_v_mps_per_year", "thrust delta-v (m/s per year)", nullptr}};
   std::vector<Figure> out;
   for (const Metric& metric : metrics) {
     PlotSpec panel(x.label(), metric.label, metric.label);
@@ -241,8 +242,7 @@ void write_reports(const SweepSpec& spec, const CampaignResults& results, const 
                      spec.file.filename().string() + "</h1>\n<p>" + std::to_string(results.rows.size()) +
                      " runs.</p>\n<table border=\"1\"><tr><th>status</th><th>runs</th></tr>\n";
   for (const auto& name : status_names())
-    if (counts.count(name))
-      html += "<tr><td>" + name + "</td><td>" + std::to_string(counts[name]) + "</td></tr>\n";
+    if (counts.count(name)) html += "<tr><td>" + name + "</td><td>" + std::to_string(counts[name]) + "</td></tr>\n";
   html += "</table>\n";
   if (!maps.empty()) md += "\n## Maps\n\n";
   for (const auto& name : maps) {
@@ -250,8 +250,8 @@ void write_reports(const SweepSpec& spec, const CampaignResults& results, const 
     std::ifstream in(dir / "maps" / (name + ".png"), std::ios::binary);
     std::ostringstream png;
     png << in.rdbuf();
-    html += "<h2>" + name + "</h2>\n<img alt=\"" + name + "\" src=\"data:image/png;base64," +
-            paper::base64(png.str()) + "\">\n";
+    html += "<h2>" + name + "</h2>\n<img alt=\"" + name + "\" src=\"data:image/png;base64," + paper::base64(png.str()) +
+            "\">\n";
   }
   html += "</body></html>\n";
   write_file_atomically(dir / "report.md", md);

@@ -221,7 +221,8 @@ SweepSpec parse_sweep(const std::string& text, const std::filesystem::path& file
   spec.timeseries = top.boolean("timeseries").value_or(false);
   spec.escape_km = top.number("escape_km").value_or(spec.escape_km);
   spec.collide_km = top.number("collide_km").value_or(spec.collide_km);
-  if (!(spec.collide_km >= 0 && spec.collide_km < spec.escape_km)) top.fail("collide_km", "needs 0 <= collide_km < escape_km");
+  if (!(spec.collide_km >= 0 && spec.collide_km < spec.escape_km))
+    top.fail("collide_km", "needs 0 <= collide_km < escape_km");
 
   if (const toml::node* axes = top.find("axis")) {
     const toml::array& list = source.array(*axes, "axis ([[axis]] tables)");
@@ -232,9 +233,12 @@ SweepSpec parse_sweep(const std::string& text, const std::filesystem::path& file
     if (!spec.axes.empty()) top.exclusive("table", "axis");
     spec.table = read_table(dir / *table);
   }
-  if (spec.axes.empty() && !spec.table) top.fail_header("a sweep needs [[axis]] tables or a run table (table = FILE.csv)");
-  const bool monte_carlo = std::any_of(spec.axes.begin(), spec.axes.end(), [](const Axis& a) { return !is_grid(a.kind); });
-  if (top.has("samples") && !monte_carlo) top.fail("samples", "only Monte Carlo axes (uniform, log_uniform, normal, run_seed) draw samples");
+  if (spec.axes.empty() && !spec.table)
+    top.fail_header("a sweep needs [[axis]] tables or a run table (table = FILE.csv)");
+  const bool monte_carlo =
+      std::any_of(spec.axes.begin(), spec.axes.end(), [](const Axis& a) { return !is_grid(a.kind); });
+  if (top.has("samples") && !monte_carlo)
+    top.fail("samples", "only Monte Carlo axes (uniform, log_uniform, normal, run_seed) draw samples");
 
   if (const toml::node* maps = top.find("map")) {
     const toml::array& list = source.array(*maps, "map ([[map]] tables)");
@@ -248,7 +252,8 @@ SweepSpec parse_sweep(const std::string& text, const std::filesystem::path& file
       map.y = reader.string("y").value_or("");
       const auto known = [&](const std::string& key) {
         return std::any_of(spec.axes.begin(), spec.axes.end(), [&](const Axis& a) { return a.key == key; }) ||
-               (spec.table && std::find(spec.table->keys.begin(), spec.table->keys.end(), key) != spec.table->keys.end());
+               (spec.table &&
+                std::find(spec.table->keys.begin(), spec.table->keys.end(), key) != spec.table->keys.end());
       };
       if (!known(map.x)) reader.fail("x", "'" + map.x + "' is not the key of an axis of this sweep");
       if (!map.y.empty() && !known(map.y)) reader.fail("y", "'" + map.y + "' is not the key of an axis of this sweep");

@@ -55,8 +55,8 @@ struct TableRow {
 
 struct RunTable {
   std::filesystem::path path;
-  std::vector<std::string> keys;      // the header's scenario keys
-  std::vector<SourcePosition> key_at; // where each header key is, in the CSV file
+  std::vector<std::string> keys;       // the header's scenario keys
+  std::vector<SourcePosition> key_at;  // where each header key is, in the CSV file
   std::vector<TableRow> rows;
 };
 
@@ -65,7 +65,7 @@ struct MapSpec {
 };
 
 struct SlurmOptions {
-  std::string partition;           // empty: the cluster's default
+  std::string partition;  // empty: the cluster's default
   std::string time_limit = "1:00:00";
   int throttle = 0;                // the array's % limit; 0: none
   std::vector<std::string> extra;  // more #SBATCH lines, as written

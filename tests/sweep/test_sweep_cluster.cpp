@@ -40,7 +40,8 @@ TEST_F(Cluster, SlurmJobArrayGivesTheLocalEngineBytes) {
   // munged (running as the munge user) must reach its folders inside the test's folder.
   std::filesystem::permissions(dir_->path(), std::filesystem::perms::group_exec | std::filesystem::perms::others_exec,
                                std::filesystem::perm_options::add);
-  const std::string start = "bash " + quoted(script) + " start " + quoted(cluster) + " >" + quoted(*dir_ / "c.log") + " 2>&1";
+  const std::string start =
+      "bash " + quoted(script) + " start " + quoted(cluster) + " >" + quoted(*dir_ / "c.log") + " 2>&1";
   const int started = std::system(start.c_str());
   struct Stop {
     std::string command;
@@ -72,8 +73,8 @@ TEST_F(Cluster, SlurmJobArrayGivesTheLocalEngineBytes) {
 }
 
 TEST_F(Cluster, GnuParallelGivesTheLocalEngineBytes) {
-  const auto parallel = run_formflight("sweep " + quoted(*dir_ / "sweep.toml") + " --out " + quoted(*dir_ / "parallel") +
-                                       " --engine parallel --jobs 2 --quiet");
+  const auto parallel = run_formflight("sweep " + quoted(*dir_ / "sweep.toml") + " --out " +
+                                       quoted(*dir_ / "parallel") + " --engine parallel --jobs 2 --quiet");
   ASSERT_EQ(parallel.exit_code, 0) << parallel.err;
   EXPECT_EQ(campaign_outputs(*dir_ / "parallel"), campaign_outputs(*dir_ / "local"));
   // A perturbed campaign differs (the comparison is live).

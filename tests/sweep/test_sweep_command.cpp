@@ -18,11 +18,11 @@ std::size_t manifest_lines(const std::filesystem::path& file) {
 TEST(SweepCommand, WritesEveryOutputAndTheSameBytesWithOneOrTwoJobs) {
   TempDir dir;
   write_text(dir / "sweep.toml", dozen_runs_sweep());
-  const auto one = run_formflight("sweep " + quoted(dir / "sweep.toml") + " --out " + quoted(dir / "one") +
-                                  " --jobs 1 --quiet");
+  const auto one =
+      run_formflight("sweep " + quoted(dir / "sweep.toml") + " --out " + quoted(dir / "one") + " --jobs 1 --quiet");
   ASSERT_EQ(one.exit_code, 0) << one.err;
-  const auto two = run_formflight("sweep " + quoted(dir / "sweep.toml") + " --out " + quoted(dir / "two") +
-                                  " --jobs 2 --quiet");
+  const auto two =
+      run_formflight("sweep " + quoted(dir / "sweep.toml") + " --out " + quoted(dir / "two") + " --jobs 2 --quiet");
   ASSERT_EQ(two.exit_code, 0) << two.err;
   for (const char* name : {"plan.json", "manifest.jsonl", "results.csv", "report.md", "report.html"})
     EXPECT_TRUE(std::filesystem::exists(dir / "one" / name)) << name;
@@ -69,14 +69,13 @@ TEST(SweepCommand, DeltaVPerYearIsTwiceEpsilonTimesAYearForTwoConstantThrusters)
 TEST(SweepCommand, KilledAndResumedGivesTheSameResultsAndMaps) {
   TempDir dir;
   write_text(dir / "sweep.toml", dozen_runs_sweep());
-  const auto whole = run_formflight("sweep " + quoted(dir / "sweep.toml") + " --out " + quoted(dir / "whole") +
-                                    " --jobs 1 --quiet");
+  const auto whole =
+      run_formflight("sweep " + quoted(dir / "sweep.toml") + " --out " + quoted(dir / "whole") + " --jobs 1 --quiet");
   ASSERT_EQ(whole.exit_code, 0) << whole.err;
 
   const auto killed = dir / "killed";
-  const pid_t pid = spawn_formflight({"sweep", (dir / "sweep.toml").string(), "--out", killed.string(), "--jobs", "1",
-                                      "--quiet"},
-                                     dir / "log.txt");
+  const pid_t pid = spawn_formflight(
+      {"sweep", (dir / "sweep.toml").string(), "--out", killed.string(), "--jobs", "1", "--quiet"}, dir / "log.txt");
   bool hit = false;
   signal_when(
       pid, [&] { return manifest_lines(killed / "manifest.jsonl") >= 5; }, std::chrono::milliseconds(0), SIGKILL, hit);
@@ -104,7 +103,8 @@ TEST(SweepCommand, ResumeRerunsAFailedRunAndRefusesAChangedSweepFile) {
   // A run recorded as failed (its row gone) is rerun, and only it.
   std::filesystem::remove(dir / "c/runs/000004/row.csv");
   {
-    std::ofstream(dir / "c/manifest.jsonl", std::ios::app) << "{\"index\":4,\"status\":\"failed\",\"scenario_hash\":\"0\"}\n";
+    std::ofstream(dir / "c/manifest.jsonl", std::ios::app)
+        << "{\"index\":4,\"status\":\"failed\",\"scenario_hash\":\"0\"}\n";
   }
   const auto status = run_formflight("sweep status " + quoted(dir / "c"));
   EXPECT_EQ(status.exit_code, 1);
@@ -122,15 +122,19 @@ TEST(SweepCommand, ResumeRerunsAFailedRunAndRefusesAChangedSweepFile) {
 
 TEST(SweepCommand, BadInputIsExitTwoWithFileLineColumnAndNothingWritten) {
   TempDir dir;
-  write_text(dir / "sweep.toml", "base = \"" + tandem_path() + "\"\n[[axis]]\nkey = \"formation.e\"\nvalues = [0.5, 0.99]\n");
+  write_text(dir / "sweep.toml",
+             "base = \"" + tandem_path() + "\"\n[[axis]]\nkey = \"formation.e\"\nvalues = [0.5, 0.99]\n");
   const auto r = run_formflight("sweep " + quoted(dir / "sweep.toml") + " --out " + quoted(dir / "out"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("sweep.toml:3:7: run 0 (formation.e = 0.5): "), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
   // An existing campaign is not overwritten without --force.
   write_text(dir / "sweep.toml", dozen_runs_sweep());
-  ASSERT_EQ(run_formflight("sweep " + quoted(dir / "sweep.toml") + " --out " + quoted(dir / "out") + " --quiet").exit_code, 0);
-  const auto again = run_formflight("sweep " + quoted(dir / "sweep.toml") + " --out " + quoted(dir / "out") + " --quiet");
+  ASSERT_EQ(
+      run_formflight("sweep " + quoted(dir / "sweep.toml") + " --out " + quoted(dir / "out") + " --quiet").exit_code,
+      0);
+  const auto again =
+      run_formflight("sweep " + quoted(dir / "sweep.toml") + " --out " + quoted(dir / "out") + " --quiet");
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_NE(again.err.find("a campaign exists there"), std::string::npos) << again.err;
 }

@@ -89,8 +89,9 @@ TEST(SweepPlan, NormalDrawsHaveTheRequestedMeanAndSpread) {
 
 TEST(SweepPlan, TableRunsTakeEachRowAsWrittenAndAnyTomlValue) {
   TempDir dir;
-  write_text(dir / "runs.csv",
-             "thrust.epsilon,model.gravity,thrust.thrusters\n1e-6,\"\"\"j2\"\"\",\"[1]\"\n2e-6,\"\"\"point\"\"\",\"all\"\n");
+  write_text(
+      dir / "runs.csv",
+      "thrust.epsilon,model.gravity,thrust.thrusters\n1e-6,\"\"\"j2\"\"\",\"[1]\"\n2e-6,\"\"\"point\"\"\",\"all\"\n");
   // A bare `all` is not TOML: the cell is reported at its line and column.
   EXPECT_THROW(plan_of(dir, base_line() + "table = \"runs.csv\"\n"), SourceError);
   write_text(dir / "runs.csv",
