@@ -36,12 +36,19 @@ run_seconds() {  # the sum of the runs' own wall_seconds
   cat "$1"/runs/*/summary.json | sed -n 's/.*"wall_seconds": \(.*\),*/\1/p' | tr -d ',' | paste -sd+ | bc -l
 }
 
-# Overhead: 100 runs of 1 tu (2 samples): campaign wall time minus the runs' own time.
-sweep tiny 100 1.0 10
-wall=$(seconds "$ff" sweep "$work/tiny.toml" --out "$work/tiny" --jobs 1 --quiet)
-runs=$(run_seconds "$work/tiny")
-printf 'overhead: 100 runs of 1 tu, --jobs 1: wall %.2f s, runs %.2f s, overhead %.1f ms per run\n' \
-  "$wall" "$runs" "$(echo "($wall - $runs) * 10" | bc -l)"
+# Overhead: the marginal cost of a run, from campaigns of 100 and 200 runs of 1 tu (2 samples):
+# the difference of their wall times minus the difference of the runs' own times, per extra run
+# (the fixed costs, start-up and collect with its maps, cancel).
+sweep tiny100 100 1.0 10
+sweep tiny200 200 1.0 10
+w100=$(seconds "$ff" sweep "$work/tiny100.toml" --out "$work/tiny100" --jobs 1 --quiet)
+w200=$(seconds "$ff" sweep "$work/tiny200.toml" --out "$work/tiny200" --jobs 1 --quiet)
+r100=$(run_seconds "$work/tiny100")
+r200=$(run_seconds "$work/tiny200")
+printf 'overhead: 100 / 200 runs of 1 tu, --jobs 1: wall %.2f / %.2f s, runs %.3f / %.3f s, %.1f ms per run\n' \
+  "$w100" "$w200" "$r100" "$r200" "$(echo "(($w200 - $w100) - ($r200 - $r100)) * 10" | bc -l)"
+wc1=$(seconds "$ff" sweep collect "$work/tiny100" --quiet)
+printf 'collect: 100 runs %.2f s (results.csv, 6 maps as PNG and SVG, reports)\n' "$wc1"
 
 # Scaling: 100 runs of 100 tu, --jobs 1 and --jobs 2.
 sweep short 100 100.0 10
@@ -56,9 +63,6 @@ printf 'jobs: 100 runs of 100 tu: --jobs 1 %.2f s, --jobs 2 %.2f s, ratio %.2f (
 sweep big 100000 1.0 1000
 wp=$(seconds env SLURM_CONF=/nonexistent "$ff" sweep "$work/big.toml" --out "$work/big" --engine slurm --no-wait --quiet)
 printf 'plan: 1e5 runs: %.1f s to build, check and write; plan.json %s bytes\n' "$wp" "$(stat -c %s "$work/big/plan.json")"
-# Collect over 1000 finished runs (collect reads one row file per run; it grows linearly).
-wc1=$(seconds "$ff" sweep collect "$work/j1" --quiet)
-printf 'collect: 100 runs %.2f s (results.csv, 6 maps, reports)\n' "$wc1"
 
 if [ "$slurm" = 1 ]; then
   mkdir -p "$work/cluster"
