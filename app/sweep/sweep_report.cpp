@@ -80,8 +80,9 @@ std::string file_stem(const std::string& text) {
   return out;
 }
 
-// Whether every value of this column is a number (maps need numbers), and, if so, whether a
-// logarithmic axis suits it (positive, spanning more than a factor of 100).
+// Whether every value of this column is a number and they are not all the same (maps need a
+// numeric range), and, if so, whether a logarithmic axis suits it (positive, spanning more than
+// a factor of 100).
 bool numeric_axis(const CampaignResults& results, MapAxis& axis) {
   double lo = INFINITY, hi = -INFINITY;
   for (const ResultRow& row : results.rows) {
@@ -92,7 +93,7 @@ bool numeric_axis(const CampaignResults& results, MapAxis& axis) {
     hi = std::max(hi, x);
   }
   axis.log = lo > 0 && hi / lo > 100;
-  return true;
+  return hi > lo;  // a single value is no axis (and an empty range would stall the plot's ticks)
 }
 
 double axis_value(const ResultRow& row, const MapAxis& axis) {
@@ -198,7 +199,8 @@ std::vector<std::string> write_maps(const SweepSpec& spec, const CampaignResults
   if (maps.empty() && !spec.table) {
     std::vector<std::string> grid;
     for (const Axis& a : spec.axes)
-      if (is_grid(a.kind)) grid.push_back(a.key);
+      if (is_grid(a.kind) && (a.kind == AxisKind::values ? a.values.size() : static_cast<std::size_t>(a.count)) > 1)
+        grid.push_back(a.key);
     if (!grid.empty()) maps.push_back({grid[0], grid.size() > 1 ? grid[1] : ""});
   }
   std::vector<std::string> names;
