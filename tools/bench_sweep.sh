@@ -3,11 +3,13 @@
 # against --jobs 1 on 100 short runs, Slurm runs per minute at chunk sizes 1, 10 and 50 (with
 # the single-node test cluster of tools/slurm_test_cluster.sh; needs root), and plan building
 # for 1e5 runs. Prints one line per measurement.
-# Usage: bash tools/bench_sweep.sh [--no-slurm]
+# Usage: bash tools/bench_sweep.sh [--no-slurm | --slurm-only]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 slurm=1
+local_runs=1
 [ "${1:-}" = --no-slurm ] && slurm=0
+[ "${1:-}" = --slurm-only ] && local_runs=0
 ff=$(pwd)/build/formflight
 work=$(mktemp -d)
 trap 'bash tools/slurm_test_cluster.sh stop "$work/cluster" >/dev/null 2>&1 || true; rm -rf "$work"' EXIT
@@ -36,6 +38,7 @@ run_seconds() {  # the sum of the runs' own wall_seconds
   cat "$1"/runs/*/summary.json | sed -n 's/.*"wall_seconds": \(.*\),*/\1/p' | tr -d ',' | paste -sd+ | bc -l
 }
 
+if [ "$local_runs" = 1 ]; then
 # Overhead: the marginal cost of a run, from campaigns of 100 and 200 runs of 1 tu (2 samples):
 # the difference of their wall times minus the difference of the runs' own times, per extra run
 # (the fixed costs, start-up and collect with its maps, cancel).
@@ -64,7 +67,10 @@ sweep big 100000 1.0 1000
 wp=$(seconds env SLURM_CONF=/nonexistent "$ff" sweep "$work/big.toml" --out "$work/big" --engine slurm --no-wait --quiet)
 printf 'plan: 1e5 runs: %.1f s to build, check and write; plan.json %s bytes\n' "$wp" "$(stat -c %s "$work/big/plan.json")"
 
+fi
+
 if [ "$slurm" = 1 ]; then
+  chmod 0755 "$work"  # munged must reach the cluster's folders
   mkdir -p "$work/cluster"
   bash tools/slurm_test_cluster.sh start "$work/cluster" >/dev/null
   export SLURM_CONF="$work/cluster/slurm.conf"
