@@ -20,12 +20,19 @@ Scenario parse_scenario(std::string_view text, const std::string& source_name, c
   } catch (const toml::parse_error& e) {
     source.fail(position_of(e.source().begin), std::string(e.description()));
   }
+  return read_scenario(root, source_name, base_dir, asset_dir);
+}
+
+Scenario read_scenario(const toml::table& root, const std::string& source_name, const std::filesystem::path& base_dir,
+                       const std::filesystem::path& asset_dir) {
+  using namespace scenario_toml;
+  const Source source(source_name);
   // Each table is read on its own, so that the mistakes of every table are reported together;
   // a table that cannot be read keeps its defaults for the tables read after it.
   Scenario s;
   try {
     const TableReader top(source, root, "", Position{},
-                          {"title", "model", "thrust", "formation", "satellite", "integrator", "run"});
+                          {"title", "model", "thrust", "formation", "satellite", "integrator", "run", "schedule"});
     source.attempt([&] {
       const auto title = top.string("title");
       if (!title) top.fail_header("missing required key 'title' (a one-line description of the scenario)");
@@ -47,6 +54,13 @@ Scenario parse_scenario(std::string_view text, const std::string& source_name, c
     const bool run_read = source.attempt([&] { s.run = read_run(source, top.table("run")); });
     if (model_read && run_read) {
       source.attempt([&] { check_run_within_ephemerides(source, top.table("run"), s.gravity, s.run); });
+    }
+    if (run_read) {
+      source.attempt([&] {
+        if (const toml::node* schedule = top.find("schedule"))
+          s.schedule = read_schedule(source, source.array(*schedule, "schedule ([[schedule]] tables)"),
+                                     s.formation.satellites, s.run.duration_tu);
+      });
     }
   } catch (const Source::FollowOnError&) {
     // Only ever thrown after an error was recorded.

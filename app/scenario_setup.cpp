@@ -20,6 +20,7 @@ SimulationSetup simulation_setup(const Scenario& scenario) {
   setup.options.tolerance = scenario.integrator.tolerance;
   setup.options.output_step_tu = scenario.run.sample_tu;
   setup.events.min_separation = units::km_to_re(scenario.run.min_separation_km);
+  setup.schedule = scenario.schedule;
   return setup;
 }
 

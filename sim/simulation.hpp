@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "sim/acceleration.hpp"
 #include "sim/force_model.hpp"
@@ -23,6 +24,9 @@ struct SimulationSetup {
   std::string method;  // empty: the default integrator (default_integrator)
   IntegratorOptions options;
   EventSettings events;  // impact and escape always; collisions when events.min_separation > 0
+  // Changes at planned times, in increasing t_tu (Simulation throws std::invalid_argument
+  // otherwise); each is checked like apply's (check_change) when the Simulation is built.
+  std::vector<TimedChange> schedule;
 };
 
 class Simulation {
@@ -34,6 +38,9 @@ class Simulation {
   // says what happened; on a failure (non_finite, step_collapse) the state is the last good one.
   // An event that holds in the initial state already ends the run at its start. Later calls
   // return the same status.
+  // A scheduled change at T <= t_tu not yet applied is applied on the way: the run is advanced to
+  // exactly T, the change applied as by apply(), and the run continued (a change at T = t_tu is in
+  // force when this returns).
   RunStatus advance_to(double t_tu);
   // Applies `change` at the current time (state().t_tu): rebuilds the force model with the new
   // parameters and restarts the integrator from the current state (Integrator::restart, which
@@ -66,6 +73,8 @@ class Simulation {
   void load(StateReader& in);
 
  private:
+  // The force model for new parameters (validated first; nothing changes when it throws).
+  void set_parameters(const ParameterChange& change);
   SimulationSetup setup_;
   std::unique_ptr<ForceSum> forces_;
   Acceleration acceleration_;
@@ -74,6 +83,7 @@ class Simulation {
   FormationState state_;
   RunStatus status_ = RunStatus::ok;
   std::optional<LocatedEvent> initial_event_;  // an event that held at the start (EventLocator::check)
+  std::size_t next_change_ = 0;  // setup_.schedule[next_change_] is the next change to apply
 };
 
 }  // namespace ff
