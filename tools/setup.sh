@@ -27,7 +27,11 @@ case "${1:-}" in
   *) echo "setup: unknown option '$1' (usage: bash tools/setup.sh [--tests])" >&2; exit 2 ;;
 esac
 if [ "$with_tests" = 1 ]; then
-  packages+=(python3 chromium chromium-driver xvfb xauth xdotool clang libclang-rt-14-dev clang-format nodejs npm slurm-wlm munge parallel)
+  packages+=(python3 chromium chromium-driver xvfb xauth xdotool clang libclang-rt-14-dev clang-format slurm-wlm munge parallel)
+  # Node.js and npm for the CesiumJS test, from Debian only where the machine has none: a machine
+  # with another build of Node.js (which brings its own npm) cannot take Debian's npm beside it.
+  command -v node >/dev/null 2>&1 || packages+=(nodejs)
+  command -v npm >/dev/null 2>&1 || packages+=(npm)
 fi
 
 missing=()
