@@ -10,6 +10,7 @@
 
 #include "app/run_statistics.hpp"
 #include "sim/model_config.hpp"
+#include "sim/simulation.hpp"
 
 namespace ff::paper {
 
@@ -26,7 +27,7 @@ struct ExperimentSpec {
   double duration_tu = 1e5;
   double sample_tu = 0.5;       // diagnostics (theta, e_k, etilde) every sample_tu
   double fine_sample_tu = 0.1;  // Hill-frame positions for the relative-orbit curves
-  std::string method;           // integrator; empty: ff::default_integrator(satellites)
+  std::string method;           // integrator; empty: ff::default_integrator
   double tolerance = 1e-12;
 };
 
@@ -71,5 +72,8 @@ ExperimentResult run_experiment(const ExperimentSpec& spec, const std::function<
 
 // The experiment list of `formflight paper` (quick: shorter spans, same experiments).
 std::vector<ExperimentSpec> paper_experiments(bool quick);
+
+// The simulation set-up of an experiment (forces, thrusters, the recipe's initial formation).
+SimulationSetup experiment_setup(const ExperimentSpec& spec);
 
 }  // namespace ff::paper

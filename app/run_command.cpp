@@ -16,11 +16,14 @@
 #include "app/checkpoint_output.hpp"
 #include "app/checkpoint_signals.hpp"
 #include "app/commands.hpp"
-#include "app/json_writer.hpp"
 #include "app/progress.hpp"
+#include "app/run_check.hpp"
+#include "app/run_end.hpp"
 #include "app/run_statistics.hpp"
+#include "app/run_summary.hpp"
 #include "app/scenario.hpp"
 #include "app/scenario_setup.hpp"
+#include "app/trajectory_output.hpp"
 #include "sim/simulation.hpp"
 #include "sim/units.hpp"
 
@@ -35,56 +38,14 @@ struct RunOptions {
   double checkpoint_every_s = 60.0;  // wall-clock seconds between checkpoints; 0: only on SIGINT/SIGTERM
   bool quiet = false;
   bool force = false;
+  bool check = false;
+  TrajectoryOutputOptions trajectory;
 };
 
 constexpr const char* kCheckpointName = "checkpoint.ffck";
 
 // Rows are buffered and handed to the file in blocks, so memory stays flat on long runs.
 constexpr std::size_t kCsvBlockBytes = 1 << 20;
-
-void write_pair_fields(JsonWriter& json, const PairSummary& p) {
-  json.value("theta_period_tu", p.theta_period_tu)
-      .value("theta_period_analytic_tu", p.theta_period_analytic_tu)
-      .value("theta_amplitude_rad", p.theta_amplitude_rad)
-      .value("theta_mean_rad", p.theta_mean_rad)
-      .value("theta_upward_crossings", p.theta_upward_crossings)
-      .value("etilde_mean", p.etilde_mean)
-      .value("etilde_min", p.etilde_min)
-      .value("etilde_max", p.etilde_max)
-      .value("distance_min_km", p.distance_min_km)
-      .value("distance_max_km", p.distance_max_km)
-      .value("a_mean_km", p.a_mean_km);
-}
-
-std::string summary_json(const Scenario& scenario, const Simulation& sim, const std::string& status,
-                         const std::vector<PairSummary>& pairs, double wall_seconds, std::size_t samples,
-                         double t_end_tu) {
-  JsonWriter json;
-  json.begin_object()
-      .value("title", scenario.title)
-      .value("scenario", scenario.path.string())
-      .value("satellites", static_cast<long long>(sim.state().size()))
-      .value("duration_tu", scenario.run.duration_tu)
-      .value("t_end_tu", t_end_tu)
-      .value("sample_tu", scenario.run.sample_tu)
-      .value("samples", static_cast<unsigned long long>(samples))
-      .value("status", status)
-      .value("integrator", sim.integrator_name())
-      .value("tolerance", scenario.integrator.tolerance)
-      .value("forces", sim.forces().description())
-      .value("force_evaluations", static_cast<unsigned long long>(sim.force_evaluations()))
-      .value("steps", static_cast<unsigned long long>(sim.steps()))
-      .value("wall_seconds", wall_seconds);
-  if (!pairs.empty()) write_pair_fields(json, pairs.front());
-  json.begin_array("pairs");
-  for (const auto& p : pairs) {
-    json.begin_object().value("i", 1).value("k", static_cast<long long>(p.k));
-    write_pair_fields(json, p);
-    json.end_object();
-  }
-  json.end_array().end_object();
-  return json.str();
-}
 
 // Removes temporary files that a killed process left in the output folder (an atomic write cut
 // short leaves NAME.tmp-PID; the partial outputs of a checkpointed run are kept for --resume).
@@ -144,6 +105,16 @@ int run(const RunOptions& options) {
   if (resuming && !options.out_dir.empty() && options.out_dir != options.resume_dir)
     return bad_input("--out and --resume name different folders");
   if (!resuming && options.out_dir.empty()) return bad_input("--out DIR (or --resume DIR) is required");
+  if (resuming && options.trajectory.any()) {
+    return bad_input(
+        "--oem, --czml and --keep-trajectory need the whole run in memory; they cannot be combined "
+        "with --resume");
+  }
+  try {
+    check_trajectory_outputs(options.trajectory);
+  } catch (const std::invalid_argument& e) {
+    return bad_input(e.what());
+  }
   const std::filesystem::path out_dir(resuming ? options.resume_dir : options.out_dir);
   const auto csv_path = out_dir / "timeseries.csv";
   const auto summary_path = out_dir / "summary.json";
@@ -180,6 +151,11 @@ int run(const RunOptions& options) {
     return kExitBadInput;
   }
 
+  if (options.check) {
+    if (resuming) return bad_input("--check does not resume");
+    scenario.path = scenario_path;
+    return run_check(scenario, out_dir, options.quiet, options.force);
+  }
   if (!resuming && !options.force &&
       (std::filesystem::exists(csv_path) || std::filesystem::exists(summary_path) ||
        std::filesystem::exists(checkpoint_path))) {
@@ -260,19 +236,33 @@ int run(const RunOptions& options) {
     // Sample k is at exactly k * sample (no accumulated sum); the last one at the duration.
     Progress progress("run " + scenario.path.filename().string(), duration, "tu", options.quiet);
     std::string status = "ok";
+    std::optional<Trajectory> trajectory;
+    if (options.trajectory.any()) {
+      trajectory.emplace();
+      trajectory->epoch = setup.gravity.epoch;
+      const auto expected = static_cast<std::size_t>(std::min(duration / sample + 2.0, 1e8));
+      trajectory->t_tu.reserve(expected);
+      trajectory->r.reserve(expected * n);
+      trajectory->v.reserve(expected * n);
+    }
     for (long long k = progress_state.next_sample;; ++k) {
       const double t = std::min(static_cast<double>(k) * sample, duration);
       const RunStatus sim_status = sim->advance_to(t);
       if (sim_status != RunStatus::ok) status = to_string(sim_status);
-      SampleDiagnostics d;
-      try {
-        d = diagnose(sim->state());
-      } catch (const std::domain_error&) {
-        status = "hyperbolic";  // a satellite left its elliptic orbit: elements are undefined
-        break;
+      // An event's state is at its own time, before t; a failure's last good state may be a
+      // sample already written: never a row twice, never one out of order.
+      if (stats.samples() == 0 || sim->state().t_tu > stats.last_time_tu()) {
+        SampleDiagnostics d;
+        try {
+          d = diagnose(sim->state());
+        } catch (const std::domain_error&) {
+          status = "hyperbolic";  // a satellite left its elliptic orbit: elements are undefined
+          break;
+        }
+        append_timeseries_row(block, d);
+        stats.add(d);
+        if (trajectory) trajectory->add(sim->state());
       }
-      append_timeseries_row(block, d);
-      stats.add(d);
       if (block.size() >= kCsvBlockBytes) {
         csv->write(block);
         block.clear();
@@ -297,14 +287,25 @@ int run(const RunOptions& options) {
     // then the checkpoint goes (a kill in between resumes and writes the same files again).
     csv->write(block);
     csv->sync();
-    write_file_atomically(summary_path, summary_json(scenario, *sim, status, stats.summarize(), wall_now(),
+    if (trajectory) {
+      try {
+        write_trajectory_files(
+            *trajectory, options.trajectory,
+            trajectory_comments(scenario.title, sim->forces().description(), thrust_law(setup.thrust)), scenario.title,
+            out_dir);
+      } catch (const std::invalid_argument& e) {
+        return bad_input(e.what());
+      }
+    }
+    const RunEnd end = run_end(*sim, status);
+    write_file_atomically(summary_path, summary_json(scenario, *sim, end, pair_summaries(stats, setup), wall_now(),
                                                      stats.samples(), stats.last_time_tu()));
     csv->commit();
     std::filesystem::remove(checkpoint_path, ec);
     if (status != "ok") {
-      progress.finish("");
-      std::fprintf(stderr, "run stopped at t = %.6f tu: %s (outputs hold the last good state)\n", stats.last_time_tu(),
-                   status.c_str());
+      progress.stop(end.t_tu, "");
+      std::fprintf(stderr, "run stopped at t = %.9f tu: %s (%s)\n", end.t_tu, describe(end).c_str(),
+                   end.located ? "outputs end with the state at the event" : "outputs hold the last good state");
       return kExitPhysicalEvent;
     }
     progress.finish(options.quiet ? "" : "wrote " + csv_path.string() + " and " + summary_path.string());
@@ -318,6 +319,14 @@ int run(const RunOptions& options) {
       std::filesystem::remove(ResumableFile::partial_path(csv_path), ignored);
       std::fprintf(stderr, "formflight run: %s\n", e.what());
     }
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    // An internal failure: no half-written output stays behind (a checkpoint, if any, is kept).
+    if (!checkpoint_on_disk) {
+      std::error_code ignored;
+      std::filesystem::remove(ResumableFile::partial_path(csv_path), ignored);
+    }
+    std::fprintf(stderr, "formflight run: %s\n", e.what());
     return kExitFailure;
   }
 }
@@ -336,6 +345,10 @@ void add_run_command(CLI::App& root, int& exit_code) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", options->quiet, "no progress output");
   cmd->add_flag("--force", options->force, "overwrite existing outputs");
+  cmd->add_flag("--check", options->check,
+                "rerun at a 100 times tighter tolerance and with the other integrator; report how far theta, "
+                "etilde and the events moved (DIR/check.json; exit 4 when not converged)");
+  add_trajectory_options(*cmd, options->trajectory, true);
   cmd->callback([options, &exit_code] { exit_code = run(*options); });
 }
 

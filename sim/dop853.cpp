@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "sim/det_math.hpp"
 #include "sim/dop853_coefficients.hpp"
 
 namespace ff {
@@ -65,6 +66,7 @@ void Dop853::restart(const FormationState& s) {
   h_last_ = 0.0;
   err_old_ = 1e-4;
   reject_ = fsal_pending_ = dense_ready_ = false;
+  event_.reset();
   status_ = check_state(s.r, s.v);
   if (status_ != RunStatus::ok) return;
   for (Vec3& d : dv_[0]) d.setZero();
@@ -115,7 +117,7 @@ double Dop853::initial_step() {
     }
   der2 = std::sqrt(der2) / h;
   const double der12 = std::max(std::abs(der2), std::sqrt(dnf));
-  const double h1 = der12 <= 1e-15 ? std::max(1e-6, h * 1e-3) : std::pow(0.01 / der12, 1.0 / 8.0);
+  const double h1 = der12 <= 1e-15 ? std::max(1e-6, h * 1e-3) : det::pow(0.01 / der12, 1.0 / 8.0);
   const double chosen = std::min({100.0 * h, h1, options_.max_step_tu});
   return std::isfinite(chosen) ? chosen : 0.0;  // a non-finite guess collapses at the first step
 }
@@ -169,13 +171,13 @@ RunStatus Dop853::take_step() {
     const double err = h * err5 * std::sqrt(1.0 / (n_components * deno));
     if (!std::isfinite(err) || !all_finite(r_new_) || !all_finite(v_new_)) return RunStatus::non_finite;
 
-    const double fac11 = std::pow(err, kExponent);
+    const double fac11 = det::pow(err, kExponent);
     if (err <= 1.0) {
-      const RunStatus state_status = check_state(r_new_, v_new_);
+      const RunStatus state_status = check_state(r_new_, v_new_, locator_ == nullptr);
       if (state_status != RunStatus::ok) return state_status;
       (*f_)(t_.plus(h), r_new_, acc_[kFsal]);
       if (!all_finite(acc_[kFsal])) return RunStatus::non_finite;
-      const double fac = std::clamp(fac11 / std::pow(err_old_, kBeta) / kSafety, 1.0 / kMaxFactor, 1.0 / kMinFactor);
+      const double fac = std::clamp(fac11 / det::pow(err_old_, kBeta) / kSafety, 1.0 / kMaxFactor, 1.0 / kMinFactor);
       double h_new = std::min(h / fac, options_.max_step_tu);
       if (reject_) h_new = std::min(h_new, h);
       err_old_ = std::max(err, 1e-4);
@@ -235,26 +237,14 @@ void Dop853::write_state(double t_tu, FormationState& out) const {
   out.v = v_;
 }
 
-RunStatus Dop853::advance_to(double t_tu, FormationState& out) {
-  if (!(t_tu >= last_request_tu_)) throw std::invalid_argument("dop853: advance_to needs non-decreasing times");
-  last_request_tu_ = t_tu;
-  if (status_ != RunStatus::ok) {
-    write_state(t_.value(), out);
-    return status_;
-  }
-  // Step until the solution covers t_tu. "Covered" compares with the rounded time, the one
-  // reported in out.t_tu, so that asking for a reported time returns that very state.
-  while (t_.value() < t_tu) {
-    const RunStatus status = take_step();
-    if (status != RunStatus::ok) {
-      status_ = status;
-      write_state(t_.value(), out);
-      return status;
-    }
-  }
+void Dop853::dense_state(double t_tu, FormationState& out) {
+  out.t_tu = t_tu;
+  out.r.resize(n_);
+  out.v.resize(n_);
   if (t_tu == t_.value()) {
-    write_state(t_tu, out);
-    return RunStatus::ok;
+    out.r = r_;
+    out.v = v_;
+    return;
   }
   const double behind_tu = t_.offset_of(t_tu);  // <= 0 (to rounding): t_tu lies in the last step
   if (!dense_ready_) prepare_dense_output();
@@ -265,13 +255,51 @@ RunStatus Dop853::advance_to(double t_tu, FormationState& out) {
     const Vec3 conpar = c[4][k] + s * (c[5][k] + s1 * (c[6][k] + s * c[7][k]));
     return Vec3(c[0][k] + s * (c[1][k] + s1 * (c[2][k] + s * (c[3][k] + s1 * conpar))));
   };
-  out.t_tu = t_tu;
-  out.r.resize(n_);
-  out.v.resize(n_);
   for (std::size_t k = 0; k < n_; ++k) {
     out.r[k] = evaluate(cont_r_, k);
     out.v[k] = evaluate(cont_v_, k);
   }
+}
+
+bool Dop853::locate_event() {
+  step_start_.t_tu = t_old_.value();
+  step_start_.r = r_old_;
+  step_start_.v = v_old_;
+  write_state(t_.value(), step_end_);
+  event_ = locator_->locate(step_start_, step_end_, [this](double t, FormationState& out) { dense_state(t, out); });
+  return event_.has_value();
+}
+
+RunStatus Dop853::advance_to(double t_tu, FormationState& out) {
+  if (!(t_tu >= last_request_tu_)) throw std::invalid_argument("dop853: advance_to needs non-decreasing times");
+  last_request_tu_ = t_tu;
+  if (status_ != RunStatus::ok) {
+    if (!event_) {
+      write_state(t_.value(), out);
+      return status_;
+    }
+    if (t_tu >= event_->event.t_tu) {
+      out = event_->state;
+      return status_;
+    }
+    dense_state(t_tu, out);  // before the event, inside its step
+    return RunStatus::ok;
+  }
+  // Step until the solution covers t_tu. "Covered" compares with the rounded time, the one
+  // reported in out.t_tu, so that asking for a reported time returns that very state.
+  while (t_.value() < t_tu) {
+    const RunStatus status = take_step();
+    if (status != RunStatus::ok) {
+      status_ = status;
+      write_state(t_.value(), out);
+      return status;
+    }
+    if (locator_ != nullptr && locate_event()) {
+      status_ = event_->event.status;
+      return advance_to(t_tu, out);  // the event's state, or the state before it
+    }
+  }
+  dense_state(t_tu, out);
   return RunStatus::ok;
 }
 
@@ -294,6 +322,7 @@ void Dop853::save(StateWriter& out) const {
   save_status(out, status_);
   out.u64(accepted_steps_);
   out.u64(rejected_steps_);
+  save_event(out, event_);
 }
 
 void Dop853::load(StateReader& in) {
@@ -313,6 +342,7 @@ void Dop853::load(StateReader& in) {
   status_ = load_status(in);
   accepted_steps_ = in.u64();
   rejected_steps_ = in.u64();
+  load_event(in, event_, n_);
 }
 
 }  // namespace ff

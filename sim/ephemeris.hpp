@@ -3,15 +3,17 @@
 // GCRS axes (the J2000.0 mean equator and equinox to within 23 mas), origin at the Earth's
 // centre, lengths in R_E (units.hpp).
 //
-// Sources (ERFA, liberfa):
-// - Moon: eraMoon98, Meeus's full lunar series (Astronomical Algorithms, 2nd ed., ch. 47)
-//   rotated to the GCRS. ERFA documents, against ELP/MPP02 over 1950-2100, RMS errors of
-//   2.9 arcsec and 6.1 km, worst case 18.3 arcsec and 31.7 km.
-// - Sun: minus the heliocentric position of the Earth from eraEpv00 (a simplified VSOP2000).
-//   ERFA documents, against JPL DE405 over 1900-2100, heliocentric position errors of
-//   3.7 km RMS and 11.2 km worst case. eraEpv00 gives BCRS axes, which we use as GCRS axes:
-//   the two differ by relativistic terms of order 1e-8 (a fraction of a kilometre at 1 AU),
-//   far below the 11 km. eraEpv00 takes TDB; we pass TT, which differs by under 1.7 ms
+// Sources (solar_system_series.hpp, evaluated with det_math.hpp so that the bits depend only
+// on the date, not on the CPU's libm variant; ERFA is the test oracle):
+// - Moon: Meeus's full lunar series (Astronomical Algorithms, 2nd ed., ch. 47), the algorithm
+//   of ERFA's eraMoon98, rotated to the GCRS. ERFA documents, against ELP/MPP02 over
+//   1950-2100, RMS errors of 2.9 arcsec and 6.1 km, worst case 18.3 arcsec and 31.7 km.
+// - Sun: minus the heliocentric position of the Earth from the 1083 largest terms of eraEpv00's
+//   series (a simplified VSOP2000). ERFA documents, against JPL DE405 over 1900-2100,
+//   heliocentric position errors of 3.7 km RMS and 11.2 km worst case for the full series; the
+//   terms left out add at most 8.3 km (measured against eraEpv00). The BCRS axes of the series
+//   serve as GCRS axes: the two differ by relativistic terms of order 1e-8 (a fraction of a
+//   kilometre at 1 AU). The series takes TDB; we pass TT, which differs by under 1.7 ms
 //   (5 cm of Sun-Earth motion).
 // The position is geometric (no light time, no aberration): it is where the body is at that
 // instant, which is what a Newtonian third-body acceleration needs.
@@ -27,7 +29,7 @@ namespace ff {
 
 enum class Body { sun, moon };
 
-// The dates for which ERFA documents its Sun (eraEpv00) and Moon (eraMoon98) series: the years
+// The dates for which ERFA documents the Sun (eraEpv00) and Moon (eraMoon98) series evaluated here: the years
 // 1900 to 2100 TT, from 1900-01-01T00:00:00 up to 2101-01-01T00:00:00 (excluded). The epoch of
 // every run and, with the Sun or the Moon on, its end must lie in it (the scenario checks and
 // ChebyshevEphemeris both ask these functions, so the range is stated here only).
@@ -37,32 +39,31 @@ bool within_ephemeris_range(const Epoch& date_tt);
 // "1900-01-01 to 2100-12-31 TT", for messages.
 std::string ephemeris_range_text();
 
-// Direct ERFA evaluation at the TT date `date_tt` (valid 1900-2100 with the accuracies above;
-// outside it they degrade, see eraEpv00's note 4). Cost: ~24 us for the Sun (eraEpv00),
-// ~2 us for the Moon (eraMoon98).
-Vec3 geocentric_position_erfa(Body body, const Epoch& date_tt);
+// Direct evaluation of the series at the TT date `date_tt` (valid 1900-2100 with the accuracies
+// above; outside it they degrade).
+Vec3 geocentric_position(Body body, const Epoch& date_tt);
 
-// A piecewise Chebyshev interpolant of geocentric_position_erfa as a function of t_tu since
+// A piecewise Chebyshev interpolant of geocentric_position as a function of t_tu since
 // an epoch, for force evaluations (the Sun's eraEpv00 costs several 36x36 field evaluations).
 //
 // Time is cut into pieces [k h, (k+1) h) counted from the epoch; piece k is the Chebyshev
-// series of degree n - 1 through the ERFA positions at the n Chebyshev nodes of its interval:
+// series of degree n - 1 through the series' positions at the n Chebyshev nodes of its interval:
 //   Sun:  h = 2 days, n = 10;   Moon: h = 1 day, n = 12.
-// Interpolation error against direct ERFA calls, measured at 3018 random and piece-boundary
+// Interpolation error against direct evaluations, measured at 3018 random and piece-boundary
 // times over 3 years (tests/test_ephemeris.cpp, which asserts 2e-5 km and 1e-6 km):
 // max 7.0e-6 km for the Sun and 2.6e-7 km for the Moon. That is the rounding noise of the
-// ERFA functions themselves (third differences of their output at 1 s spacing show
-// ~4e-6 km and ~2e-7 km); the truncation error of these pieces is far smaller (with two
-// coefficients fewer the error is still at the noise level). It is ~1e-6 of ERFA's own
-// documented accuracy, so the interpolant is as good as ERFA.
-// Cost per call: ~30 ns when the piece is cached (against ~24 us and ~2 us for direct calls).
+// series themselves (their large angle arguments; ERFA's functions show the same, ~4e-6 km and
+// ~2e-7 km in third differences at 1 s spacing); the truncation error of these pieces is far
+// smaller (with two coefficients fewer the error is still at the noise level). It is ~1e-6 of
+// the series' documented accuracy, so the interpolant is as good as the series.
+// Cost per call: ~30 ns when the piece is cached (against ~46 us and ~8 us for direct calls).
 //
 // Cache: piece k lives in slot k mod 8 of a fixed array, so the last 8 consecutive pieces
 // are always at hand (an integrator that goes back a step never rebuilds). A piece is built
 // when first needed from its index alone (its nodes are fixed by k, h and the epoch), so a
 // value depends only on t and never on the order of evaluation: runs are bitwise
 // deterministic. Nothing is allocated on the heap, not even when a piece is built
-// (10 or 12 ERFA calls: ~0.25 ms for the Sun, ~25 us for the Moon).
+// (10 or 12 series evaluations: ~1.5 ms for the Sun, ~0.1 ms for the Moon).
 // Not safe for concurrent use of one object (the cache is mutable); give each simulation
 // thread its own.
 class ChebyshevEphemeris {
@@ -74,7 +75,7 @@ class ChebyshevEphemeris {
   ChebyshevEphemeris(Body body, const Epoch& epoch);
 
   // Geocentric position (R_E, GCRS axes) at t_tu time units after the epoch. Any finite
-  // t_tu works; the accuracy is that of ERFA at the date epoch + t_tu. For non-finite t_tu,
+  // t_tu works; the accuracy is that of the series at the date epoch + t_tu. For non-finite t_tu,
   // or |t_tu| beyond 2^31 pieces, returns NaN components.
   Vec3 position(double t_tu) const;
 

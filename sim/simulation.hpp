@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "sim/acceleration.hpp"
 #include "sim/force_model.hpp"
@@ -20,16 +21,26 @@ struct SimulationSetup {
   GravityConfig gravity;
   ThrustConfig thrust;
   FormationState initial;
-  std::string method;  // empty: the default integrator
+  std::string method;  // empty: the default integrator (default_integrator)
   IntegratorOptions options;
+  EventSettings events;  // impact and escape always; collisions when events.min_separation > 0
+  // Changes at planned times, in increasing t_tu (Simulation throws std::invalid_argument
+  // otherwise); each is checked like apply's (check_change) when the Simulation is built.
+  std::vector<TimedChange> schedule;
 };
 
 class Simulation {
  public:
   explicit Simulation(const SimulationSetup& setup);
 
-  // Advances to exactly t_tu (>= the current time). On a physical event the state is the last
-  // good one and the status says which event; later calls return the same status.
+  // Advances to exactly t_tu (>= the current time). On a physical event (impact, collision,
+  // hyperbolic) located at or before t_tu the state is the one at the event's time and event()
+  // says what happened; on a failure (non_finite, step_collapse) the state is the last good one.
+  // An event that holds in the initial state already ends the run at its start. Later calls
+  // return the same status.
+  // A scheduled change at T <= t_tu not yet applied is applied on the way: the run is advanced to
+  // exactly T, the change applied as by apply(), and the run continued (a change at T = t_tu is in
+  // force when this returns).
   RunStatus advance_to(double t_tu);
   // Applies `change` at the current time (state().t_tu): rebuilds the force model with the new
   // parameters and restarts the integrator from the current state (Integrator::restart, which
@@ -45,6 +56,11 @@ class Simulation {
   const GravityConfig& gravity() const { return setup_.gravity; }
   const ThrustConfig& thrust() const { return setup_.thrust; }
   RunStatus status() const { return status_; }
+  // The located event that stopped the run; null while it runs or after a failure.
+  const LocatedEvent* event() const {
+    if (initial_event_) return &*initial_event_;
+    return status_ == RunStatus::ok ? nullptr : integrator_->event();
+  }
   std::uint64_t force_evaluations() const { return acceleration_.evaluations(); }
   std::uint64_t steps() const { return integrator_->steps(); }
   const ForceModel& forces() const { return *forces_; }
@@ -57,12 +73,17 @@ class Simulation {
   void load(StateReader& in);
 
  private:
+  // The force model for new parameters (validated first; nothing changes when it throws).
+  void set_parameters(const ParameterChange& change);
   SimulationSetup setup_;
   std::unique_ptr<ForceSum> forces_;
   Acceleration acceleration_;
+  EventLocator locator_;  // before integrator_, which points to it
   std::unique_ptr<Integrator> integrator_;
   FormationState state_;
   RunStatus status_ = RunStatus::ok;
+  std::optional<LocatedEvent> initial_event_;  // an event that held at the start (EventLocator::check)
+  std::size_t next_change_ = 0;  // setup_.schedule[next_change_] is the next change to apply
 };
 
 }  // namespace ff

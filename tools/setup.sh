@@ -4,7 +4,8 @@
 # Usage: bash tools/setup.sh            (from the repository root, as root or with sudo)
 #        bash tools/setup.sh --tests    also what only the tests need: the live mode's end-to-end
 #                                       tests (Chromium, Xvfb), the sanitizer/fuzz build (clang), the
-#                                       style check (clang-format),
+#                                       style check (clang-format), the campaign cluster tests
+#                                       (slurm-wlm, munge, GNU parallel),
 #                                       and a configuration that requires the end-to-end tests
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,7 +27,11 @@ case "${1:-}" in
   *) echo "setup: unknown option '$1' (usage: bash tools/setup.sh [--tests])" >&2; exit 2 ;;
 esac
 if [ "$with_tests" = 1 ]; then
-  packages+=(python3 chromium chromium-driver xvfb xauth xdotool clang libclang-rt-14-dev clang-format)
+  packages+=(python3 chromium chromium-driver xvfb xauth xdotool clang libclang-rt-14-dev clang-format slurm-wlm munge parallel)
+  # Node.js and npm for the CesiumJS test, from Debian only where the machine has none: a machine
+  # with another build of Node.js (which brings its own npm) cannot take Debian's npm beside it.
+  command -v node >/dev/null 2>&1 || packages+=(nodejs)
+  command -v npm >/dev/null 2>&1 || packages+=(npm)
 fi
 
 missing=()
@@ -47,6 +52,11 @@ if [ ! -f build/CMakeCache.txt ]; then
 fi
 # Configured again each time (a second or two): the end-to-end tests exist only when their
 # programs were found at configuration, so a build tree made before --tests must look again.
+# CesiumJS for the CZML interop test (label "interop"), from the npm registry into build/cesium.
+if [ "$with_tests" = 1 ] && [ ! -d build/cesium/node_modules/cesium ]; then
+  mkdir -p build/cesium
+  npm install --prefix build/cesium --no-audit --no-fund --loglevel=error cesium@1.148.0 >/dev/null
+fi
 cmake -S . -B build -DFORMFLIGHT_REQUIRE_E2E=$([ "$with_tests" = 1 ] && echo ON || echo OFF) >/dev/null
 if ! cmake --build build --parallel "$jobs" >build/build.log 2>&1; then
   cat build/build.log

@@ -1,0 +1,278 @@
+#include "app/interchange/czml_writer.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <vector>
+
+#include "app/interchange/trajectory_oem.hpp"
+#include "render/palette.hpp"
+#include "sim/epoch.hpp"
+#include "sim/time_scale.hpp"
+#include "sim/units.hpp"
+
+namespace ff {
+
+namespace {
+
+constexpr double kMetresPerRe = units::earth_radius_km * 1000.0;
+
+void append_number(std::string& out, double x) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
+  out.append(buffer, result.ptr);
+}
+
+// Rounded to the written resolution: 1 m for positions, 1 ms for times.
+double rounded(double x, double resolution) { return std::round(x / resolution) * resolution; }
+
+void append_json_string(std::string& out, const std::string& text) {
+  out += '"';
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char escape[8];
+      std::snprintf(escape, sizeof escape, "\\u%04x", c);
+      out += escape;
+    } else {
+      out += c;
+    }
+  }
+  out += '"';
+}
+
+std::string utc_text(const Epoch& tt) { return format_epoch_in(TimeScale::utc, tt, 6) + "Z"; }
+
+// One interval of a satellite's position: its run samples [first, last] (the interval's times)
+// and the samples kept to interpolate it, which reach past the interval so that Cesium's window
+// is centred everywhere inside it.
+struct PositionInterval {
+  std::size_t first = 0, last = 0;
+  std::vector<std::size_t> kept;
+};
+
+// A satellite's position as Cesium will see it: a Lagrange degree and three intervals (the
+// middle one downsampled, the two ends with every run sample, where a sparse window could not be
+// centred), or one interval with every sample for short runs.
+struct Downsampled {
+  int degree = 5;
+  std::vector<PositionInterval> intervals;
+  double worst_km = 0.0;
+  std::size_t kept() const {
+    std::size_t n = 0;
+    for (const auto& interval : intervals) n += interval.kept.size();
+    return n;
+  }
+};
+
+// Every stride-th sample from 0, and the last.
+std::vector<std::size_t> strided(std::size_t samples, std::size_t stride) {
+  std::vector<std::size_t> kept;
+  for (std::size_t i = 0; i < samples; i += stride) kept.push_back(i);
+  if (kept.back() != samples - 1) kept.push_back(samples - 1);
+  return kept;
+}
+
+std::vector<std::size_t> every(std::size_t first, std::size_t last) {
+  std::vector<std::size_t> kept;
+  for (std::size_t i = first; i <= last; ++i) kept.push_back(i);
+  return kept;
+}
+
+// The largest distance (km) between the Lagrange interpolant of degree d through the kept
+// samples (Cesium's window: for a time after kept sample j, the d + 1 kept samples from
+// j - floor(d / 2), pushed inward at the ends) and the run's position, over the run samples
+// lo..hi; it stops early once above `limit_km`. In an evenly strided window the weights of a
+// sample depend only on its offset from the window's first sample: they are computed once per
+// offset.
+double lagrange_error_km(const Trajectory& tr, std::size_t k, const std::vector<std::size_t>& kept, int degree,
+                         std::size_t lo, std::size_t hi, double limit_km) {
+  const std::size_t points = std::min<std::size_t>(static_cast<std::size_t>(degree) + 1, kept.size());
+  const std::size_t stride = kept.size() > 1 ? kept[1] - kept[0] : 1;
+  std::vector<std::vector<double>> cached(stride * points);
+  const auto weights_of = [&](std::size_t first, std::size_t i, std::vector<double>& w) {
+    const double t = tr.t_tu[i];
+    w.assign(points, 1.0);
+    for (std::size_t a = 0; a < points; ++a) {
+      const double ta = tr.t_tu[kept[first + a]];
+      for (std::size_t b = 0; b < points; ++b)
+        if (b != a) w[a] *= (t - tr.t_tu[kept[first + b]]) / (ta - tr.t_tu[kept[first + b]]);
+    }
+  };
+  std::vector<double> direct;
+  double worst = 0.0;
+  std::size_t j = 0;  // kept[j] <= i < kept[j + 1]
+  for (std::size_t i = lo; i <= hi; ++i) {
+    while (j + 1 < kept.size() && kept[j + 1] <= i) ++j;
+    if (kept[j] == i) continue;  // Cesium returns a sample as it is
+    const std::size_t back = (points - 1) / 2;
+    std::size_t first = j >= back ? j - back : 0;
+    first = std::min(first, kept.size() - points);
+    const std::vector<double>* w = &direct;
+    if (kept[first + points - 1] - kept[first] == stride * (points - 1)) {
+      std::vector<double>& slot = cached[i - kept[first]];
+      if (slot.empty()) weights_of(first, i, slot);
+      w = &slot;
+    } else {
+      weights_of(first, i, direct);
+    }
+    Vec3 sum = Vec3::Zero();
+    for (std::size_t a = 0; a < points; ++a) sum += (*w)[a] * tr.position(kept[first + a], k);
+    worst = std::max(worst, units::re_to_km((sum - tr.position(i, k)).norm()));
+    if (worst > limit_km) return worst;
+  }
+  return worst;
+}
+
+// The three intervals for a stride and degree (one with every sample when the run is too short).
+Downsampled intervals_for(std::size_t samples, std::size_t stride, int degree) {
+  Downsampled d;
+  d.degree = degree;
+  const std::size_t edge = stride * static_cast<std::size_t>(degree);
+  const std::size_t reach = static_cast<std::size_t>(degree);
+  if (stride == 1 || samples <= 4 * edge + 2 * reach) {
+    d.intervals.push_back(PositionInterval{0, samples - 1, every(0, samples - 1)});
+    return d;
+  }
+  const std::size_t a = edge;
+  const std::size_t b = samples - 1 - edge;
+  d.intervals.push_back(PositionInterval{0, a, every(0, a + reach)});
+  d.intervals.push_back(PositionInterval{a, b, strided(samples, stride)});
+  d.intervals.push_back(PositionInterval{b, samples - 1, every(b - reach, samples - 1)});
+  return d;
+}
+
+double error_km(const Trajectory& tr, std::size_t k, const Downsampled& d, double limit_km) {
+  double worst = 0.0;
+  for (const PositionInterval& interval : d.intervals) {
+    worst = std::max(worst, lagrange_error_km(tr, k, interval.kept, d.degree, interval.first, interval.last, limit_km));
+    if (worst > limit_km) break;
+  }
+  return worst;
+}
+
+Downsampled downsample(const Trajectory& tr, std::size_t k, double error_bound_km) {
+  // Leave room in the bound for the rounding of the written numbers: positions to 1 m (0.9 m at
+  // most), times to 1 ms (under 4 m of orbital motion).
+  const double budget_km = error_bound_km - 0.005;
+  Downsampled best = intervals_for(tr.samples(), 1, 5);
+  for (const int degree : {5, 7, 9, 11, 13, 15}) {
+    const auto fits = [&](std::size_t stride, Downsampled& out) {
+      out = intervals_for(tr.samples(), stride, degree);
+      out.worst_km = error_km(tr, k, out, budget_km);
+      return out.worst_km <= budget_km;
+    };
+    // Doubling, then bisection between the last stride that fitted and the first that did not.
+    std::size_t good = 1;
+    Downsampled good_d = intervals_for(tr.samples(), 1, degree);
+    Downsampled trial;
+    std::size_t bad = 0;
+    for (std::size_t stride = 2; stride < tr.samples(); stride *= 2) {
+      if (!fits(stride, trial)) {
+        bad = stride;
+        break;
+      }
+      good = stride;
+      good_d = trial;
+    }
+    if (bad == 0) bad = std::max<std::size_t>(good + 1, tr.samples());
+    while (bad - good > 1) {
+      const std::size_t middle = good + (bad - good) / 2;
+      if (fits(middle, trial)) {
+        good = middle;
+        good_d = trial;
+      } else {
+        bad = middle;
+      }
+    }
+    if (good_d.kept() < best.kept()) best = good_d;
+  }
+  return best;
+}
+
+void append_rgba(std::string& out, const render::Rgb8& c, int alpha) {
+  out += "{\"rgba\":[" + std::to_string(c.r) + "," + std::to_string(c.g) + "," + std::to_string(c.b) + "," +
+         std::to_string(alpha) + "]}";
+}
+
+}  // namespace
+
+std::string write_czml(const Trajectory& tr, const CzmlOptions& options, CzmlReport* report) {
+  if (tr.samples() == 0 || tr.satellites == 0) throw std::invalid_argument("the run kept no trajectory samples");
+  if (!(options.error_km >= 0.01)) throw std::invalid_argument("the CZML error bound must be at least 0.01 km");
+  const Epoch start = epoch_plus_tu(tr.epoch, tr.t_tu.front());
+  const Epoch stop = epoch_plus_tu(tr.epoch, tr.t_tu.back());
+  const std::string interval = utc_text(start) + "/" + utc_text(stop);
+  // One orbit of satellite 1 from its first state (vis-viva, mu = 1).
+  const Vec3& r0 = tr.position(0, 0);
+  const double inverse_a = 2.0 / r0.norm() - tr.velocity(0, 0).squaredNorm();
+  const double orbit_s =
+      inverse_a > 0.0 ? units::two_pi * std::pow(1.0 / inverse_a, 1.5) * units::time_unit_s : 86400.0;
+
+  CzmlReport totals;
+  std::string out = "[\n{\"id\":\"document\",\"name\":";
+  append_json_string(out, options.title);
+  out += ",\"version\":\"1.0\",\"description\":";
+  append_json_string(out, "formflight trajectory; positions within " + std::to_string(options.error_km) +
+                              " km of the run's at every run sample");
+  out += ",\"clock\":{\"interval\":\"" + interval + "\",\"currentTime\":\"" + utc_text(start) +
+         "\",\"multiplier\":600,\"range\":\"LOOP_STOP\",\"step\":\"SYSTEM_CLOCK_MULTIPLIER\"}}";
+  for (std::size_t k = 0; k < tr.satellites; ++k) {
+    const Downsampled d = downsample(tr, k, options.error_km);
+    totals.samples_kept += d.kept();
+    totals.worst_error_km = std::max(totals.worst_error_km, d.worst_km);
+    const std::string name = satellite_object_name(k);
+    const render::Rgb8 colour = render::satellite_colour(k);
+    out += ",\n{\"id\":\"" + name + "\",\"name\":\"" + name + "\",\"availability\":\"" + interval + "\",";
+    out += "\"label\":{\"text\":\"" + name +
+           "\",\"font\":\"12pt sans-serif\",\"horizontalOrigin\":\"LEFT\","
+           "\"pixelOffset\":{\"cartesian2\":[8,0]},\"fillColor\":";
+    append_rgba(out, colour, 255);
+    out += "},\"point\":{\"pixelSize\":6,\"color\":";
+    append_rgba(out, colour, 255);
+    out += "},\"path\":{\"width\":1,\"resolution\":60,\"leadTime\":";
+    append_number(out, orbit_s);
+    out += ",\"trailTime\":";
+    append_number(out, orbit_s);
+    out += ",\"material\":{\"solidColor\":{\"color\":";
+    append_rgba(out, colour, 255);
+    out += "}}},\"position\":[";
+    for (std::size_t n = 0; n < d.intervals.size(); ++n) {
+      const PositionInterval& interval = d.intervals[n];
+      if (n > 0) out += ',';
+      const Epoch from = epoch_plus_tu(tr.epoch, tr.t_tu[interval.first]);
+      const Epoch to = epoch_plus_tu(tr.epoch, tr.t_tu[interval.last]);
+      out += "{\"interval\":\"" + utc_text(from) + "/" + utc_text(to) +
+             "\",\"referenceFrame\":\"INERTIAL\",\"interpolationAlgorithm\":\"LAGRANGE\",\"interpolationDegree\":" +
+             std::to_string(d.degree) + ",\"epoch\":\"" + utc_text(start) + "\",\"cartesian\":[";
+      for (std::size_t m = 0; m < interval.kept.size(); ++m) {
+        const std::size_t i = interval.kept[m];
+        if (m > 0) out += ',';
+        append_number(out, rounded((tr.t_tu[i] - tr.t_tu.front()) * units::time_unit_s, 1e-3));
+        for (int axis = 0; axis < 3; ++axis) {
+          out += ',';
+          append_number(out, rounded(tr.position(i, k)[axis] * kMetresPerRe, 1.0));
+        }
+      }
+      out += "]}";
+    }
+    out += "]}";
+  }
+  for (std::size_t k = 1; k < tr.satellites; ++k) {
+    const std::string a = satellite_object_name(0);
+    const std::string b = satellite_object_name(k);
+    out += ",\n{\"id\":\"" + a + "-" + b + "\",\"availability\":\"" + interval +
+           "\",\"polyline\":{\"width\":1,\"arcType\":\"NONE\",\"material\":{\"solidColor\":{\"color\":";
+    append_rgba(out, render::Rgb8{255, 255, 255}, 160);
+    out += "}},\"positions\":{\"references\":[\"" + a + "#position\",\"" + b + "#position\"]}}}";
+  }
+  out += "\n]\n";
+  if (report) *report = totals;
+  return out;
+}
+
+}  // namespace ff
