@@ -292,6 +292,7 @@ TEST(ShippedScenarios, EveryFileParses) {
                                           "tandem_attractive.toml",
                                           "triangle.toml",
                                           "triangle_noisy.toml",
+                                          "triangle_thruster_failure.toml",
                                           "cluster6.toml"};
   EXPECT_EQ(names, expected);
 }

@@ -2,6 +2,8 @@
 // refuse a bad run before anything starts.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "../process_runner.hpp"
 #include "app/sweep/sweep_manifest.hpp"
 #include "app/sweep/sweep_plan.hpp"
@@ -129,6 +131,20 @@ TEST(SweepPlan, BadRunsAreReportedAtTheirAxisBeforeAnythingRuns) {
             "sweep.toml:4:11: axis[1].uniform: needs low < high");
   // A valid sweep passes (the checks above are not always failing).
   EXPECT_EQ(error_of(base_line() + "[[axis]]\nkey = \"formation.e\"\nvalues = [0.01, 0.02]\n"), "no error");
+}
+
+TEST(ShippedSweeps, EveryFilePlansWithTheRunCountsOfDocsSweeps) {
+  const std::filesystem::path dir = std::filesystem::path(FORMFLIGHT_ASSET_DIR) / "sweeps";
+  const std::map<std::string, std::size_t> expected = {{"inclination_table.toml", 5},
+                                                       {"epsilon_delta_a_map.toml", 20},
+                                                       {"direction_noise_monte_carlo.toml", 50},
+                                                       {"triangle_failure_monte_carlo.toml", 30}};
+  std::map<std::string, std::size_t> found;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const PlanContext context(load_sweep(entry.path()), FORMFLIGHT_ASSET_DIR);
+    found[entry.path().filename().string()] = build_plan(context).runs.size();
+  }
+  EXPECT_EQ(found, expected);
 }
 
 TEST(SweepManifest, AppendedLinesParseAndALastLineCutShortIsIgnored) {
