@@ -325,9 +325,14 @@ std::string replaced(std::string text, std::string_view from, std::string_view t
 
 TEST(ScenarioErrors, DocumentedExamplesHold) {
   const std::vector<std::string> blocks = toml_blocks_of_the_docs();
-  ASSERT_EQ(blocks.size(), 2u);
+  ASSERT_EQ(blocks.size(), 3u);
   const std::string& example = blocks[0];
   EXPECT_NO_THROW(parse(example));
+  // The [[schedule]] example, in a run long enough for it.
+  EXPECT_EQ(parse(example.substr(0, example.find("[model]")) +
+                  "[formation]\nsatellites = 3\n[run]\nduration_tu = 6000\n" + blocks[2])
+                .schedule.size(),
+            1u);
   EXPECT_EQ(parse(example.substr(0, example.find("[model]")) + "[formation]\nsatellites = 3\n[run]\nduration_tu = 1\n" +
                   blocks[1])
                 .overrides.size(),
