@@ -11,6 +11,7 @@
 #include "app/checkpoint_file.hpp"
 #include "app/checkpoint_signals.hpp"
 #include "app/commands.hpp"
+#include "app/frame_output.hpp"
 #include "app/frame_size.hpp"
 #include "app/replay_checkpoint.hpp"
 #include "app/replay_parser.hpp"
@@ -29,10 +30,8 @@ struct ReplayCommandOptions {
   ReplayRunOptions run;
   std::string out, frames_dir, record;
   std::string resume;              // --resume DIR
-  double checkpoint_every_s = 10;  // wall seconds between checkpoints (PNG output); 0: every frame
+  double checkpoint_every_s = 10;  // wall seconds between checkpoints (PNG output); 0: only on SIGINT/SIGTERM
 };
-
-bool is_video_path(const std::string& out) { return std::filesystem::path(out).extension() == ".mp4"; }
 
 int replay(const ReplayCommandOptions& given) {
   ReplayCommandOptions o = given;
@@ -58,6 +57,7 @@ int replay(const ReplayCommandOptions& given) {
     } else {
       if (o.file.empty()) throw std::invalid_argument("a replay file is required (or --resume DIR)");
       if (o.out.empty()) throw std::invalid_argument("--out DIR|FILE.mp4 is required (or --resume DIR)");
+      check_output_path(o.out, "--out");
     }
     if (!(o.checkpoint_every_s >= 0.0)) throw std::invalid_argument("--checkpoint-every must be >= 0 seconds");
   } catch (const CheckpointError& e) {
@@ -151,7 +151,7 @@ void add_replay_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--resume", o->resume,
                   "continue the interrupted replay into the PNG folder DIR (its checkpoint's options)");
   cmd->add_option("--checkpoint-every", o->checkpoint_every_s,
-                  "PNG output: seconds of wall time between checkpoints (0: after every frame)")
+                  "PNG output: seconds of wall time between checkpoints (0: only on SIGINT/SIGTERM)")
       ->capture_default_str();
   cmd->add_option("--frames-dir", o->frames_dir, "also write PNG frames into this folder");
   cmd->add_option("--record", o->record, "write the normalized timeline of what was applied (a replay file)");

@@ -17,10 +17,13 @@
 #include "app/checkpoint_signals.hpp"
 #include "app/commands.hpp"
 #include "app/progress.hpp"
+#include "app/run_check.hpp"
+#include "app/run_end.hpp"
 #include "app/run_statistics.hpp"
 #include "app/run_summary.hpp"
 #include "app/scenario.hpp"
 #include "app/scenario_setup.hpp"
+#include "app/trajectory_output.hpp"
 #include "sim/simulation.hpp"
 #include "sim/units.hpp"
 
@@ -35,6 +38,8 @@ struct RunOptions {
   double checkpoint_every_s = 60.0;  // wall-clock seconds between checkpoints; 0: only on SIGINT/SIGTERM
   bool quiet = false;
   bool force = false;
+  bool check = false;
+  TrajectoryOutputOptions trajectory;
 };
 
 constexpr const char* kCheckpointName = "checkpoint.ffck";
@@ -100,6 +105,16 @@ int run(const RunOptions& options) {
   if (resuming && !options.out_dir.empty() && options.out_dir != options.resume_dir)
     return bad_input("--out and --resume name different folders");
   if (!resuming && options.out_dir.empty()) return bad_input("--out DIR (or --resume DIR) is required");
+  if (resuming && options.trajectory.any()) {
+    return bad_input(
+        "--oem, --czml and --keep-trajectory need the whole run in memory; they cannot be combined "
+        "with --resume");
+  }
+  try {
+    check_trajectory_outputs(options.trajectory);
+  } catch (const std::invalid_argument& e) {
+    return bad_input(e.what());
+  }
   const std::filesystem::path out_dir(resuming ? options.resume_dir : options.out_dir);
   const auto csv_path = out_dir / "timeseries.csv";
   const auto summary_path = out_dir / "summary.json";
@@ -136,6 +151,11 @@ int run(const RunOptions& options) {
     return kExitBadInput;
   }
 
+  if (options.check) {
+    if (resuming) return bad_input("--check does not resume");
+    scenario.path = scenario_path;
+    return run_check(scenario, out_dir, options.quiet, options.force);
+  }
   if (!resuming && !options.force &&
       (std::filesystem::exists(csv_path) || std::filesystem::exists(summary_path) ||
        std::filesystem::exists(checkpoint_path))) {
@@ -216,19 +236,33 @@ int run(const RunOptions& options) {
     // Sample k is at exactly k * sample (no accumulated sum); the last one at the duration.
     Progress progress("run " + scenario.path.filename().string(), duration, "tu", options.quiet);
     std::string status = "ok";
+    std::optional<Trajectory> trajectory;
+    if (options.trajectory.any()) {
+      trajectory.emplace();
+      trajectory->epoch = setup.gravity.epoch;
+      const auto expected = static_cast<std::size_t>(std::min(duration / sample + 2.0, 1e8));
+      trajectory->t_tu.reserve(expected);
+      trajectory->r.reserve(expected * n);
+      trajectory->v.reserve(expected * n);
+    }
     for (long long k = progress_state.next_sample;; ++k) {
       const double t = std::min(static_cast<double>(k) * sample, duration);
       const RunStatus sim_status = sim->advance_to(t);
       if (sim_status != RunStatus::ok) status = to_string(sim_status);
-      SampleDiagnostics d;
-      try {
-        d = diagnose(sim->state());
-      } catch (const std::domain_error&) {
-        status = "hyperbolic";  // a satellite left its elliptic orbit: elements are undefined
-        break;
+      // An event's state is at its own time, before t; a failure's last good state may be a
+      // sample already written: never a row twice, never one out of order.
+      if (stats.samples() == 0 || sim->state().t_tu > stats.last_time_tu()) {
+        SampleDiagnostics d;
+        try {
+          d = diagnose(sim->state());
+        } catch (const std::domain_error&) {
+          status = "hyperbolic";  // a satellite left its elliptic orbit: elements are undefined
+          break;
+        }
+        append_timeseries_row(block, d);
+        stats.add(d);
+        if (trajectory) trajectory->add(sim->state());
       }
-      append_timeseries_row(block, d);
-      stats.add(d);
       if (block.size() >= kCsvBlockBytes) {
         csv->write(block);
         block.clear();
@@ -253,14 +287,25 @@ int run(const RunOptions& options) {
     // then the checkpoint goes (a kill in between resumes and writes the same files again).
     csv->write(block);
     csv->sync();
-    write_file_atomically(summary_path, summary_json(scenario, *sim, status, stats.summarize(), wall_now(),
+    if (trajectory) {
+      try {
+        write_trajectory_files(
+            *trajectory, options.trajectory,
+            trajectory_comments(scenario.title, sim->forces().description(), thrust_law(setup.thrust)), scenario.title,
+            out_dir);
+      } catch (const std::invalid_argument& e) {
+        return bad_input(e.what());
+      }
+    }
+    const RunEnd end = run_end(*sim, status);
+    write_file_atomically(summary_path, summary_json(scenario, *sim, end, pair_summaries(stats, setup), wall_now(),
                                                      stats.samples(), stats.last_time_tu()));
     csv->commit();
     std::filesystem::remove(checkpoint_path, ec);
     if (status != "ok") {
-      progress.finish("");
-      std::fprintf(stderr, "run stopped at t = %.6f tu: %s (outputs hold the last good state)\n", stats.last_time_tu(),
-                   status.c_str());
+      progress.stop(end.t_tu, "");
+      std::fprintf(stderr, "run stopped at t = %.9f tu: %s (%s)\n", end.t_tu, describe(end).c_str(),
+                   end.located ? "outputs end with the state at the event" : "outputs hold the last good state");
       return kExitPhysicalEvent;
     }
     progress.finish(options.quiet ? "" : "wrote " + csv_path.string() + " and " + summary_path.string());
@@ -274,6 +319,14 @@ int run(const RunOptions& options) {
       std::filesystem::remove(ResumableFile::partial_path(csv_path), ignored);
       std::fprintf(stderr, "formflight run: %s\n", e.what());
     }
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    // An internal failure: no half-written output stays behind (a checkpoint, if any, is kept).
+    if (!checkpoint_on_disk) {
+      std::error_code ignored;
+      std::filesystem::remove(ResumableFile::partial_path(csv_path), ignored);
+    }
+    std::fprintf(stderr, "formflight run: %s\n", e.what());
     return kExitFailure;
   }
 }
@@ -292,6 +345,10 @@ void add_run_command(CLI::App& root, int& exit_code) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", options->quiet, "no progress output");
   cmd->add_flag("--force", options->force, "overwrite existing outputs");
+  cmd->add_flag("--check", options->check,
+                "rerun at a 100 times tighter tolerance and with the other integrator; report how far theta, "
+                "etilde and the events moved (DIR/check.json; exit 4 when not converged)");
+  add_trajectory_options(*cmd, options->trajectory, true);
   cmd->callback([options, &exit_code] { exit_code = run(*options); });
 }
 

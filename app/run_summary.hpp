@@ -4,13 +4,17 @@
 #include <string>
 #include <vector>
 
+#include "app/run_end.hpp"
 #include "app/run_statistics.hpp"
 #include "app/scenario.hpp"
 #include "sim/simulation.hpp"
 
 namespace ff {
 
-std::string summary_json(const Scenario& scenario, const Simulation& sim, const std::string& status,
+// The pair statistics with the prediction from the initial states beside them.
+std::vector<PairSummary> pair_summaries(const RunStatistics& stats, const SimulationSetup& setup);
+
+std::string summary_json(const Scenario& scenario, const Simulation& sim, const RunEnd& end,
                          const std::vector<PairSummary>& pairs, double wall_seconds, std::size_t samples,
                          double t_end_tu);
 

@@ -6,7 +6,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/det_math.hpp"
 #include "sim/epoch.hpp"
+#include "sim/solar_system_series.hpp"
 #include "sim/units.hpp"
 
 namespace ff {
@@ -30,17 +32,25 @@ Vec3 au_to_re(const double p_au[3]) { return Vec3(p_au[0], p_au[1], p_au[2]) * r
 
 }  // namespace
 
-Vec3 geocentric_position_erfa(Body body, const Epoch& date_tt) {
-  if (body == Body::moon) {
-    double pv_au[2][3];
-    eraMoon98(date_tt.jd1_tt, date_tt.jd2_tt, pv_au);
-    return au_to_re(pv_au[0]);
-  }
-  // Status +1 (date outside 1900-2100) only says that the accuracy degrades (see header).
-  double pv_heliocentric_au[2][3];
-  double pv_barycentric_au[2][3];
-  eraEpv00(date_tt.jd1_tt, date_tt.jd2_tt, pv_heliocentric_au, pv_barycentric_au);
-  return -au_to_re(pv_heliocentric_au[0]);
+Vec3 geocentric_position(Body body, const Epoch& date_tt) {
+  double p_au[3];
+  if (body == Body::moon) moon_geocentric_au(date_tt.jd1_tt, date_tt.jd2_tt, p_au);
+  else sun_geocentric_au(date_tt.jd1_tt, date_tt.jd2_tt, p_au);
+  return au_to_re(p_au);
+}
+
+bool within_ephemeris_range(const Epoch& date_tt) {
+  int year = 0;
+  int month = 0;
+  int day = 0;
+  double day_fraction = 0.0;
+  if (!std::isfinite(date_tt.jd1_tt) || !std::isfinite(date_tt.jd2_tt)) return false;
+  if (eraJd2cal(date_tt.jd1_tt, date_tt.jd2_tt, &year, &month, &day, &day_fraction) != 0) return false;
+  return year >= kEphemerisFirstYear && year <= kEphemerisLastYear;
+}
+
+std::string ephemeris_range_text() {
+  return std::to_string(kEphemerisFirstYear) + "-01-01 to " + std::to_string(kEphemerisLastYear) + "-12-31 TT";
 }
 
 ChebyshevEphemeris::ChebyshevEphemeris(Body body, const Epoch& epoch)
@@ -48,18 +58,14 @@ ChebyshevEphemeris::ChebyshevEphemeris(Body body, const Epoch& epoch)
       epoch_(epoch),
       piece_tu_(units::days_to_tu(body == Body::sun ? sun_piece_days : moon_piece_days)),
       coefficient_count_(body == Body::sun ? sun_coefficients : moon_coefficients) {
-  int year = 0;
-  int month = 0;
-  int day = 0;
-  double day_fraction = 0.0;
-  if (eraJd2cal(epoch.jd1_tt, epoch.jd2_tt, &year, &month, &day, &day_fraction) != 0 || year < 1900 || year > 2100) {
+  if (!within_ephemeris_range(epoch)) {
     throw std::invalid_argument("ephemeris epoch JD(TT) " + std::to_string(epoch.jd1_tt + epoch.jd2_tt) +
-                                " is outside 1900-2100, the range over which ERFA states the accuracy of "
-                                "its Sun and Moon positions");
+                                " is outside " + ephemeris_range_text() +
+                                ", the range over which ERFA states the accuracy of its Sun and Moon positions");
   }
   const int n = coefficient_count_;
   for (int m = 0; m < n; ++m) {
-    for (int j = 0; j < n; ++j) cos_table_[m][j] = std::cos(units::pi * m * (j + 0.5) / n);
+    for (int j = 0; j < n; ++j) cos_table_[m][j] = det::cos(units::pi * m * (j + 0.5) / n);
   }
 }
 
@@ -71,7 +77,7 @@ void ChebyshevEphemeris::build(Piece& piece, std::int64_t index) const {
   for (int j = 0; j < n; ++j) {
     // Node x_j = cos(pi (j + 1/2) / n) of [-1, 1], mapped onto the piece.
     const double node_tu = start_tu + half_tu * (1.0 + cos_table_[1][j]);
-    node_positions[j] = geocentric_position_erfa(body_, epoch_plus_tu(epoch_, node_tu));
+    node_positions[j] = geocentric_position(body_, epoch_plus_tu(epoch_, node_tu));
   }
   // c_m = (2/n) sum_j f(x_j) T_m(x_j), summed in a fixed order.
   for (int axis = 0; axis < 3; ++axis) {

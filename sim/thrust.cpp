@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "sim/det_math.hpp"
 #include "sim/thrust_noise.hpp"
 #include "sim/thrust_pairs.hpp"
 
@@ -37,7 +38,7 @@ double distance_power(double x, double exponent) {
     }
     return exponent < 0.0 ? 1.0 / value : value;
   }
-  return std::pow(x, exponent);
+  return det::pow(x, exponent);
 }
 
 // The paper's direction cosine modification with renormalization, keeping the magnitude of a.
@@ -246,6 +247,20 @@ double ThrustForce::variation_time_tu(double /*t_tu*/, std::span<const Vec3> r, 
     }
   }
   return shortest;
+}
+
+double ThrustForce::coupling_acceleration(std::span<const Vec3> r) const {
+  if (coupling_ == ThrustCoupling::mean_direction) return terms_.empty() ? 0.0 : std::abs(terms_.front().coefficient);
+  double largest = 0.0;
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    if (!has_thruster_[k]) continue;
+    for (std::size_t j = 0; j < r.size(); ++j) {
+      if (j == k) continue;
+      const double distance = (r[k] - r[j]).norm();
+      if (distance > kCoincidentDistance) largest = std::max(largest, std::abs(radial_factor(distance)) * distance);
+    }
+  }
+  return largest;
 }
 
 }  // namespace ff

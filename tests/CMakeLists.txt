@@ -28,6 +28,10 @@ endfunction()
 
 formflight_add_tests(${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp fast 300)
 formflight_add_tests(${CMAKE_CURRENT_SOURCE_DIR}/long/test_*.cpp long 7200)
+# test_sim_objects reads the built library with nm and objdump: label "objects" as well, which the
+# sanitized pass (tools/ci_reliability.sh) skips, as its archive is another compiler's.
+set_tests_properties(test_sim_objects PROPERTIES LABELS "fast;objects")
+target_compile_definitions(test_sim_objects PRIVATE FORMFLIGHT_SIM_LIBRARY="$<TARGET_FILE:formflight_sim>")
 
 # Designed to fail: the hostile-client suite's slow-client check against a server whose request
 # deadline the test's own build raises to a minute (FORMFLIGHT_HOSTILE_RAISED_LIMIT).
@@ -61,6 +65,24 @@ if(FORMFLIGHT_XVFB_RUN AND FORMFLIGHT_XDOTOOL AND Python3_Interpreter_FOUND)
   set_tests_properties(window_live PROPERTIES LABELS window TIMEOUT 300)
 elseif(FORMFLIGHT_REQUIRE_E2E)
   message(FATAL_ERROR "FORMFLIGHT_REQUIRE_E2E: xvfb-run, xdotool or python3 not found (tools/setup.sh --tests installs them)")
+endif()
+
+# Trajectory files read by other readers (label "interop"): the OEMs by an independent checker
+# written from the CCSDS standard's text (python3), the CZML by CesiumJS under node (the npm
+# package `cesium`, installed into BUILD/cesium by `tools/setup.sh --tests`).
+if(Python3_Interpreter_FOUND)
+  add_test(NAME interop_oem COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/interop/interchange_interop.py
+           --formflight $<TARGET_FILE:formflight> oem)
+  set_tests_properties(interop_oem PROPERTIES LABELS interop TIMEOUT 300 ENVIRONMENT SOURCE_DATE_EPOCH=0)
+endif()
+find_program(FORMFLIGHT_NODE node)
+set(FORMFLIGHT_CESIUM_DIR ${PROJECT_BINARY_DIR}/cesium)
+if(Python3_Interpreter_FOUND AND FORMFLIGHT_NODE AND EXISTS ${FORMFLIGHT_CESIUM_DIR}/node_modules/cesium)
+  add_test(NAME interop_czml_cesium COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/interop/interchange_interop.py
+           --formflight $<TARGET_FILE:formflight> czml --node ${FORMFLIGHT_NODE} --cesium ${FORMFLIGHT_CESIUM_DIR})
+  set_tests_properties(interop_czml_cesium PROPERTIES LABELS interop TIMEOUT 300)
+elseif(FORMFLIGHT_REQUIRE_E2E)
+  message(FATAL_ERROR "FORMFLIGHT_REQUIRE_E2E: node or ${FORMFLIGHT_CESIUM_DIR}/node_modules/cesium not found (tools/setup.sh --tests installs them)")
 endif()
 
 # The style check (label "lint"; package clang-format): every C++ file as .clang-format says.

@@ -28,6 +28,10 @@ case "${1:-}" in
 esac
 if [ "$with_tests" = 1 ]; then
   packages+=(python3 chromium chromium-driver xvfb xauth xdotool clang libclang-rt-14-dev clang-format slurm-wlm munge parallel)
+  # Node.js and npm for the CesiumJS test, from Debian only where the machine has none: a machine
+  # with another build of Node.js (which brings its own npm) cannot take Debian's npm beside it.
+  command -v node >/dev/null 2>&1 || packages+=(nodejs)
+  command -v npm >/dev/null 2>&1 || packages+=(npm)
 fi
 
 missing=()
@@ -48,6 +52,11 @@ if [ ! -f build/CMakeCache.txt ]; then
 fi
 # Configured again each time (a second or two): the end-to-end tests exist only when their
 # programs were found at configuration, so a build tree made before --tests must look again.
+# CesiumJS for the CZML interop test (label "interop"), from the npm registry into build/cesium.
+if [ "$with_tests" = 1 ] && [ ! -d build/cesium/node_modules/cesium ]; then
+  mkdir -p build/cesium
+  npm install --prefix build/cesium --no-audit --no-fund --loglevel=error cesium@1.148.0 >/dev/null
+fi
 cmake -S . -B build -DFORMFLIGHT_REQUIRE_E2E=$([ "$with_tests" = 1 ] && echo ON || echo OFF) >/dev/null
 if ! cmake --build build --parallel "$jobs" >build/build.log 2>&1; then
   cat build/build.log

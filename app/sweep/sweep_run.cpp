@@ -62,26 +62,30 @@ RunMetrics execute_run(const Scenario& scenario, const SweepSpec& spec, const st
     const double t = std::min(static_cast<double>(k) * sample, duration);
     const RunStatus sim_status = sim.advance_to(t);
     if (sim_status != RunStatus::ok) status = std::string(to_string(sim_status));
-    SampleDiagnostics d;
-    try {
-      d = diagnose(sim.state());
-    } catch (const std::domain_error&) {
-      status = "hyperbolic";
-      break;
+    // An event's state is at its own time, before t; a failure's last good state may be a
+    // sample already taken: never a row twice, never one out of order (as `formflight run`).
+    if (stats.samples() == 0 || sim.state().t_tu > stats.last_time_tu()) {
+      SampleDiagnostics d;
+      try {
+        d = diagnose(sim.state());
+      } catch (const std::domain_error&) {
+        status = "hyperbolic";
+        break;
+      }
+      if (spec.timeseries) append_timeseries_row(csv, d);
+      stats.add(d);
     }
-    if (spec.timeseries) append_timeseries_row(csv, d);
-    stats.add(d);
     const double magnitude = thrust_magnitude_sum(thrust, sim.state(), scratch);
     if (k > 0) impulse += 0.5 * (magnitude + previous_magnitude) * (sim.state().t_tu - previous_t);
     previous_magnitude = magnitude;
     previous_t = sim.state().t_tu;
     if (status != "ok" || t >= duration) break;
   }
-  const std::vector<PairSummary> pairs = stats.summarize();
+  const std::vector<PairSummary> pairs = pair_summaries(stats, setup);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (spec.timeseries) write_file_atomically(run_dir / "timeseries.csv", csv);
   write_file_atomically(run_dir / "summary.json",
-                        summary_json(scenario, sim, status, pairs, wall_s, stats.samples(), stats.last_time_tu()));
+                        summary_json(scenario, sim, run_end(sim, status), pairs, wall_s, stats.samples(), stats.last_time_tu()));
 
   RunMetrics m;
   m.sim_status = status;
