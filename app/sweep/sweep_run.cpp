@@ -30,6 +30,7 @@ double thrust_magnitude_sum(const ThrustForce& thrust, const FormationState& sta
 std::string classify_run(const std::string& sim_status, const std::vector<PairSummary>& pairs, const SweepSpec& spec) {
   if (sim_status == "impact") return "impact";
   if (sim_status == "hyperbolic") return "escaped";
+  if (sim_status == "collision") return "collided";  // the run's own event (run.min_separation_km)
   if (sim_status != "ok") return "integration_failed";
   for (const PairSummary& p : pairs)
     if (p.distance_max_km > spec.escape_km) return "escaped";

@@ -24,8 +24,9 @@ struct RunMetrics {
 
 // The status column, from summary.json's status and the pairs' separations (the one place that
 // maps them): impact (a satellite hit the Earth), escaped (an orbit became hyperbolic or a
-// separation exceeded escape_km), collided (a separation fell below collide_km), bounded (none of
-// these), integration_failed (non-finite state or step-size collapse).
+// separation exceeded escape_km), collided (the run's collision event, or a separation below
+// collide_km), bounded (none of these), integration_failed (non-finite state or step-size
+// collapse).
 std::string classify_run(const std::string& sim_status, const std::vector<PairSummary>& pairs, const SweepSpec& spec);
 
 // Runs `scenario` and writes its outputs into run_dir (created). Throws IoError or
