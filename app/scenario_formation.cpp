@@ -123,7 +123,9 @@ KeplerElements read_override_elements(const TableReader& t, const FormationRecip
 // The state of `oem_object` in the OEM file `oem` at the epoch; errors inside the OEM are reported
 // at the key, with the OEM's own FILE:LINE:COL.
 CartesianState read_oem_state(const TableReader& t, const Epoch& epoch, const std::filesystem::path& base_dir) {
-  const std::string file = *t.string("oem");
+  const auto oem_file = t.string("oem");
+  if (!oem_file) throw Source::FollowOnError{};  // not a string: already reported
+  const std::string file = *oem_file;
   if (file.empty()) t.fail("oem", "must name an OEM file");
   const auto object = t.string("oem_object");
   if (!object) t.fail_header("missing " + t.qualified("oem_object") + " (the OBJECT_NAME to start from)");
