@@ -83,7 +83,7 @@ class Simulation {
   FormationState state_;
   RunStatus status_ = RunStatus::ok;
   std::optional<LocatedEvent> initial_event_;  // an event that held at the start (EventLocator::check)
-  std::size_t next_change_ = 0;  // setup_.schedule[next_change_] is the next change to apply
+  std::size_t next_change_ = 0;                // setup_.schedule[next_change_] is the next change to apply
 };
 
 }  // namespace ff

@@ -85,8 +85,8 @@ RunMetrics execute_run(const Scenario& scenario, const SweepSpec& spec, const st
   const std::vector<PairSummary> pairs = pair_summaries(stats, setup);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (spec.timeseries) write_file_atomically(run_dir / "timeseries.csv", csv);
-  write_file_atomically(run_dir / "summary.json",
-                        summary_json(scenario, sim, run_end(sim, status), pairs, wall_s, stats.samples(), stats.last_time_tu()));
+  write_file_atomically(run_dir / "summary.json", summary_json(scenario, sim, run_end(sim, status), pairs, wall_s,
+                                                               stats.samples(), stats.last_time_tu()));
 
   RunMetrics m;
   m.sim_status = status;
