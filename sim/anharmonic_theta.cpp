@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/det_math.hpp"
 #include "sim/theory.hpp"
 #include "sim/units.hpp"
 
@@ -23,7 +24,7 @@ struct GaussLegendre {
   std::vector<double> x, w;
   explicit GaussLegendre(int n) {
     for (int i = 1; i <= n; ++i) {
-      double xi = std::cos(units::pi * (i - 0.25) / (n + 0.5));
+      double xi = det::cos(units::pi * (i - 0.25) / (n + 0.5));
       double derivative = 1.0;
       for (int iteration = 0; iteration < 100; ++iteration) {
         double p_prev = 1.0, p = xi;
@@ -47,7 +48,7 @@ struct GaussLegendre {
 double potential_drop(const ThetaPotential& p, double t_a, double t_b) {
   double sum = 0.0;
   for (const PowerTerm& term : p.terms)
-    sum += term.coefficient * std::pow(p.a * p.etilde, term.power - 2.0) *
+    sum += term.coefficient * det::pow(p.a * p.etilde, term.power - 2.0) *
            scaled_mean_distance_power_difference(term.power, t_a, t_b);
   return p.thrusters_factor * sum;
 }
@@ -59,9 +60,9 @@ double period_estimate(const ThetaPotential& p, double t_max, int n) {
   double sum = 0.0;
   for (int j = 0; j < n; ++j) {
     const double phi = half_width * (rule.x[j] + 1.0);
-    const double drop = potential_drop(p, t_max, t_max * std::sin(phi));
+    const double drop = potential_drop(p, t_max, t_max * det::sin(phi));
     if (!(drop > 0.0)) throw std::domain_error("theory: the potential is not increasing up to the amplitude");
-    sum += rule.w[j] * t_max * std::cos(phi) / std::sqrt(2.0 * drop);
+    sum += rule.w[j] * t_max * det::cos(phi) / std::sqrt(2.0 * drop);
   }
   return 4.0 * half_width * sum;
 }
@@ -72,7 +73,7 @@ double theta_potential(const ThetaPotential& p, double t) {
   require_potential(p);
   double sum = 0.0;
   for (const PowerTerm& term : p.terms)
-    sum += term.coefficient * std::pow(p.a * p.etilde, term.power - 2.0) * scaled_mean_distance_power(term.power, t);
+    sum += term.coefficient * det::pow(p.a * p.etilde, term.power - 2.0) * scaled_mean_distance_power(term.power, t);
   return p.thrusters_factor * sum;
 }
 

@@ -358,4 +358,24 @@ double pow(double x, double y) {
   return sign * exp_dd(mul(l, y));
 }
 
+double acos(double x) {
+  if (!(x >= -1.0 && x <= 1.0)) return std::numeric_limits<double>::quiet_NaN();
+  return atan2(std::sqrt((1.0 - x) * (1.0 + x)), x);
+}
+
+double log1p(double x) {
+  const double u = 1.0 + x;
+  if (u == 1.0) return x;  // |x| below half an ulp of 1: log1p(x) = x to double precision
+  if (!(u > 0.0) || u == std::numeric_limits<double>::infinity()) return log(u);
+  return log(u) * (x / (u - 1.0));
+}
+
+double expm1(double x) {
+  const double u = exp(x);
+  if (u == 1.0) return x;
+  const double um1 = u - 1.0;
+  if (um1 == -1.0 || u == std::numeric_limits<double>::infinity()) return um1;
+  return um1 * (x / log(u));
+}
+
 }  // namespace ff::det

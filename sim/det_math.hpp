@@ -40,4 +40,12 @@ double exp(double x);
 double log(double x);
 double pow(double x, double y);
 
+// acos, log1p and expm1 from the functions above (within a few ulp): acos as the angle of
+// (x, sqrt((1 - x)(1 + x))), log1p and expm1 with the classic corrections that cancel the
+// rounding of 1 + x and of exp(x) (Goldberg, "What every computer scientist should know about
+// floating-point arithmetic", 1991, and Kahan's expm1 identity).
+double acos(double x);
+double log1p(double x);
+double expm1(double x);
+
 }  // namespace ff::det

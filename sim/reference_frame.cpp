@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "sim/det_math.hpp"
+
 namespace ff {
 
 const Mat3& dcm_eme2000_gcrf() {
@@ -28,8 +30,8 @@ Vec3 from_turned(const Vec3& x, double c, double s) { return {c * x.x() - s * x.
 }  // namespace
 
 StateVector inertial_to_earth_fixed(const StateVector& inertial, double eta_rad, double rate_per_time_unit) {
-  const double c = std::cos(eta_rad);
-  const double s = std::sin(eta_rad);
+  const double c = det::cos(eta_rad);
+  const double s = det::sin(eta_rad);
   StateVector fixed;
   fixed.r = to_turned(inertial.r, c, s);
   const Vec3 v_turned = to_turned(inertial.v, c, s);
@@ -39,8 +41,8 @@ StateVector inertial_to_earth_fixed(const StateVector& inertial, double eta_rad,
 }
 
 StateVector earth_fixed_to_inertial(const StateVector& fixed, double eta_rad, double rate_per_time_unit) {
-  const double c = std::cos(eta_rad);
-  const double s = std::sin(eta_rad);
+  const double c = det::cos(eta_rad);
+  const double s = det::sin(eta_rad);
   const Vec3 v_turned = fixed.v + Vec3(-rate_per_time_unit * fixed.r.y(), rate_per_time_unit * fixed.r.x(), 0.0);
   return StateVector{from_turned(fixed.r, c, s), from_turned(v_turned, c, s)};
 }

@@ -102,13 +102,13 @@ double scaled_mean_distance_power_difference(double n, double t_a, double t_b) {
   require(std::isfinite(t_a) && std::isfinite(t_b), "t = theta/etilde must be finite");
   const double half_n = 0.5 * n;
   return periodic_mean([t_a, t_b, half_n](double w) {
-    const double c = std::cos(w), s = std::sin(w);
+    const double c = det::cos(w), s = det::sin(w);
     const double ub = t_b + 2.0 * s;
     const double fb2 = c * c + ub * ub;
     // f_a^2 - f_b^2 = (t_a - t_b)(t_a + t_b + 4 sin w) without cancellation; then
     // f_a^n - f_b^n = f_b^n expm1((n/2) log1p((f_a^2 - f_b^2) / f_b^2)).
     const double relative = (t_a - t_b) * (t_a + t_b + 4.0 * s) / fb2;
-    return std::pow(fb2, half_n) * std::expm1(half_n * std::log1p(relative));
+    return det::pow(fb2, half_n) * det::expm1(half_n * det::log1p(relative));
   });
 }
 

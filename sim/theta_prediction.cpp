@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "sim/det_math.hpp"
 #include "sim/force_model.hpp"
 #include "sim/integrator.hpp"
 #include "sim/j2_gravity.hpp"
@@ -31,8 +32,8 @@ double zero_mean_antiderivative(const std::vector<double>& g, double w0) {
   std::vector<double> cos_table(n), sin_table(n);
   for (int j = 0; j < n; ++j) {
     const double angle = units::two_pi * (static_cast<double>(j) / n);
-    cos_table[j] = std::cos(angle);
-    sin_table[j] = std::sin(angle);
+    cos_table[j] = det::cos(angle);
+    sin_table[j] = det::sin(angle);
   }
   double sum = 0.0;
   for (int m = 1; m < n / 2; ++m) {
@@ -42,7 +43,7 @@ double zero_mean_antiderivative(const std::vector<double>& g, double w0) {
       coefficient += g[j] * std::complex<double>(cos_table[k], -sin_table[k]);
     }
     coefficient /= static_cast<double>(n);
-    const std::complex<double> phase(std::cos(m * w0), std::sin(m * w0));
+    const std::complex<double> phase(det::cos(m * w0), det::sin(m * w0));
     // The m and -m terms together: 2 Re(g_m e^(i m w0) / (i m)).
     sum += 2.0 * (coefficient * phase / std::complex<double>(0.0, m)).real();
   }
@@ -72,7 +73,7 @@ double j2_short_period_semi_major_axis(const Vec3& r, const Vec3& v, double j2, 
   const double a_over_r = a / rn;
   return j2 * radius * radius / a *
          (a_over_r * a_over_r * a_over_r * (1.0 - 3.0 * sin2_latitude) -
-          std::pow(1.0 - e * e, -1.5) * (1.0 - 1.5 * sin2_i));
+          det::pow(1.0 - e * e, -1.5) * (1.0 - 1.5 * sin2_i));
 }
 
 double thrust_short_period_delta_a(const ThetaPotential& p, bool thruster_1, bool thruster_2, double t0, double w0) {
@@ -82,13 +83,13 @@ double thrust_short_period_delta_a(const ThetaPotential& p, bool thruster_1, boo
   std::vector<double> d_by_theta(kPhaseNodes), r12(kPhaseNodes);
   for (int j = 0; j < kPhaseNodes; ++j) {
     const double w = units::two_pi * (static_cast<double>(j) / kPhaseNodes);
-    const double c = std::cos(w), u = t0 + 2.0 * std::sin(w);
+    const double c = det::cos(w), u = t0 + 2.0 * det::sin(w);
     const double f2 = c * c + u * u;
     double dr = 0.0, r = 0.0;
     for (const PowerTerm& term : p.terms) {
-      const double scale = term.coefficient * std::pow(p.a * p.etilde, term.power);
-      dr += scale * term.power * std::pow(f2, 0.5 * term.power - 1.0) * u / p.etilde;
-      r += scale * std::pow(f2, 0.5 * term.power);
+      const double scale = term.coefficient * det::pow(p.a * p.etilde, term.power);
+      dr += scale * term.power * det::pow(f2, 0.5 * term.power - 1.0) * u / p.etilde;
+      r += scale * det::pow(f2, 0.5 * term.power);
     }
     d_by_theta[j] = dr;
     r12[j] = r;
@@ -96,11 +97,11 @@ double thrust_short_period_delta_a(const ThetaPotential& p, bool thruster_1, boo
   double r12_mean = 0.0;
   for (double x : r12) r12_mean += x;
   r12_mean /= kPhaseNodes;
-  const double c0 = std::cos(w0), u0 = t0 + 2.0 * std::sin(w0);
+  const double c0 = det::cos(w0), u0 = t0 + 2.0 * det::sin(w0);
   double r12_at_start = 0.0;
   for (const PowerTerm& term : p.terms)
     r12_at_start +=
-        term.coefficient * std::pow(p.a * p.etilde, term.power) * std::pow(c0 * c0 + u0 * u0, 0.5 * term.power);
+        term.coefficient * det::pow(p.a * p.etilde, term.power) * det::pow(c0 * c0 + u0 * u0, 0.5 * term.power);
   const double a2 = p.a * p.a;
   return 2.0 * a2 * (s1 + s2) * zero_mean_antiderivative(d_by_theta, w0) + (s2 - s1) * a2 * (r12_at_start - r12_mean);
 }
@@ -113,7 +114,7 @@ Vec3 mean_relative_eccentricity(const PairStart& s) {
   forces.add(std::make_unique<J2Gravity>(s.j2));
   Acceleration acceleration(forces);
   FormationState state{0.0, {s.r1, s.r2}, {s.v1, s.v2}};
-  const double period_tu = units::two_pi * std::pow(semi_major_axis(s.r1, s.v1), 1.5);
+  const double period_tu = units::two_pi * det::pow(semi_major_axis(s.r1, s.v1), 1.5);
   IntegratorOptions options;
   options.tolerance = 1e-13;
   options.output_step_tu = period_tu / kAveragingSamples;
@@ -141,7 +142,7 @@ ThetaPrediction predict_theta(const PairStart& s) {
   out.etilde = delta_e.norm();
   out.theta0_rad = wrap_pi(mean_longitude(s.r2, s.v2) - mean_longitude(s.r1, s.v1));
   const Vec3 h = s.r1.cross(s.v1);
-  out.inclination_rad = std::acos(std::clamp(h.z() / h.norm(), -1.0, 1.0));
+  out.inclination_rad = det::acos(std::clamp(h.z() / h.norm(), -1.0, 1.0));
   out.thrusters_factor = (s.thruster_1 && s.thruster_2) ? kBothThrustersFactor : kOneThrusterFactor;
   if (s.terms.empty() || !(s.thruster_1 || s.thruster_2)) return invalid(out, "no thruster acts on the pair");
   if (!(out.etilde >= kMinimumEtilde))
@@ -149,7 +150,7 @@ ThetaPrediction predict_theta(const PairStart& s) {
   // The phase w of the relative ellipse: x = -a etilde cos w radial, y = a (theta + 2 etilde sin w)
   // along-track, i.e. cos w = delta_e . r_hat / etilde and sin w = -delta_e . t_hat / etilde.
   const HillFrame frame = HillFrame::of(s.r1, s.v1);
-  out.phase_w0_rad = std::atan2(-delta_e.dot(frame.y_along_track), delta_e.dot(frame.x_radial));
+  out.phase_w0_rad = det::atan2(-delta_e.dot(frame.y_along_track), delta_e.dot(frame.x_radial));
   const double t0 = out.theta0_rad / out.etilde;
   if (!(std::abs(t0) < kMaximumAmplitudeRatio))
     return invalid(out, "the start is at |theta| >= 1.95 etilde, near the collision limit");
@@ -158,7 +159,7 @@ ThetaPrediction predict_theta(const PairStart& s) {
   const double omega_squared = theta_omega_squared(out.a_mean, out.etilde, s.terms, out.thrusters_factor);
   if (!(omega_squared > 0.0)) return invalid(out, "omega^2 <= 0: the averaged thrust does not restore theta");
   out.harmonic_period_tu = units::two_pi / std::sqrt(omega_squared);
-  const double n_mean = std::pow(out.a_mean, -1.5);
+  const double n_mean = det::pow(out.a_mean, -1.5);
   if (out.harmonic_period_tu < kMinimumPeriodInOrbits * units::two_pi / n_mean)
     return invalid(out, "thrust too strong: the theta period is under 20 orbits, averaging does not hold");
 
@@ -174,7 +175,7 @@ ThetaPrediction predict_theta(const PairStart& s) {
   if (out.amplitude_ratio > kMaximumAmplitudeRatio)
     return invalid(out, "amplitude above 1.95 etilde, near the collision limit");
   out.anharmonic_factor = anharmonic_period_factor(potential, out.amplitude_ratio);
-  const double cos_i = std::cos(out.inclination_rad);
+  const double cos_i = det::cos(out.inclination_rad);
   out.j2_period_factor = 1.0 + (kJ2PeriodConstant + kJ2PeriodCos2 * cos_i * cos_i) * s.j2 / (out.a_mean * out.a_mean);
   out.period_tu = out.harmonic_period_tu * out.anharmonic_factor * out.j2_period_factor;
   out.valid = true;

@@ -106,8 +106,24 @@ TEST(CheckpointState, StatisticsContinueBitForBit) {
   }
   const auto a = reference.summarize(), b = resumed->summarize();
   ASSERT_EQ(a.size(), b.size());
+  // Field by field, each double by its bits (NaN where the theory does not apply equals itself).
+  const auto same_bits = [](double x, double y) { return std::memcmp(&x, &y, sizeof(double)) == 0; };
   for (std::size_t j = 0; j < a.size(); ++j) {
-    EXPECT_EQ(std::memcmp(&a[j], &b[j], sizeof(PairSummary)), 0) << "pair " << j;
+    const PairSummary &p = a[j], &q = b[j];
+    EXPECT_EQ(p.k, q.k);
+    for (const auto member :
+         {&PairSummary::theta_period_tu, &PairSummary::theta_period_analytic_tu, &PairSummary::theta_amplitude_rad,
+          &PairSummary::theta_mean_rad, &PairSummary::theta_half_range_rad, &PairSummary::theta_period_predicted_tu,
+          &PairSummary::theta_amplitude_predicted_rad, &PairSummary::etilde_mean, &PairSummary::etilde_min,
+          &PairSummary::etilde_max, &PairSummary::distance_min_km, &PairSummary::distance_max_km,
+          &PairSummary::a_mean_km}) {
+      EXPECT_TRUE(same_bits(p.*member, q.*member)) << "pair " << j << ": " << p.*member << " against " << q.*member;
+    }
+    EXPECT_EQ(p.theta_period_analytic_valid, q.theta_period_analytic_valid);
+    EXPECT_EQ(p.theta_period_analytic_reason, q.theta_period_analytic_reason);
+    EXPECT_EQ(p.theta_prediction_valid, q.theta_prediction_valid);
+    EXPECT_EQ(p.theta_prediction_reason, q.theta_prediction_reason);
+    EXPECT_EQ(p.theta_upward_crossings, q.theta_upward_crossings) << "pair " << j;
   }
 }
 

@@ -114,7 +114,7 @@ TEST(RunEvents, ADurationNoStepFitsIsBadInput) {
       run_formflight("run '" + (dir / "s.toml").string() + "' --out '" + (dir / "out").string() + "' --quiet");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("s.toml:3:"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("at least 1e-9 tu"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("smallest step"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 

@@ -31,7 +31,11 @@ const std::set<std::string> kDispatchedLibm = {
     "sin",   "cos",   "tan",   "sincos", "asin", "acos",    "atan",  "atan2", "sinh", "cosh",  "tanh",
     "asinh", "acosh", "atanh", "exp",    "exp2", "exp10",   "expm1", "log",   "log2", "log10", "log1p",
     "pow",   "cbrt",  "hypot", "sinf",   "cosf", "sincosf", "expf",  "exp2f", "logf", "log2f", "powf"};
-const std::set<std::string> kAllowedErfa = {"eraCal2jd", "eraJd2cal", "eraDtf2d", "eraD2dtf", "eraEra00"};
+// eraTaiutc, eraTttai and eraUtctai are calendar and leap-second arithmetic (no transcendental
+// function). eraBp00 turns the constant frame-bias angles (below 1e-7 rad) into a matrix, once,
+// for EME2000 trajectory files only: it is not on the integration's path.
+const std::set<std::string> kAllowedErfa = {"eraCal2jd", "eraJd2cal", "eraDtf2d",  "eraD2dtf", "eraEra00",
+                                            "eraTaiutc", "eraTttai",  "eraUtctai", "eraBp00"};
 
 // The forbidden undefined symbols in `nm --undefined-only` output (names as nm prints them,
 // with or without a @GLIBC version).
