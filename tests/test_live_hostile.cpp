@@ -278,7 +278,19 @@ TEST_F(LiveHostile, ZzAcrossTheSuiteMemoryAndStateHeld) {
   const double growth_mb = resident_mb() - start_rss_mb_;
   std::printf("hostile suite: resident memory grew %.1f MB; %d /state probes, worst %.1f ms, %d failed\n", growth_mb,
               probes_.load(), worst_state_ms_.load(), probe_failures_.load());
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer keeps freed blocks in its quarantine and adds shadow memory, so resident
+  // memory says nothing about the server here; the uninstrumented build checks the bound.
+  (void)growth_mb;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  (void)growth_mb;
+#else
   EXPECT_LE(growth_mb, 16.0);
+#endif
+#else
+  EXPECT_LE(growth_mb, 16.0);
+#endif
   EXPECT_LE(worst_state_ms_.load(), 200.0);
   EXPECT_EQ(probe_failures_.load(), 0);
   EXPECT_GT(probes_.load(), 20);
