@@ -32,9 +32,21 @@ pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)
 
 set(FORMFLIGHT_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
+# formflight_declare_layer(NAME PATH LAYER...): the layer NAME (a folder or file of the source tree)
+# may include the headers of the layers listed, and of no other. The layering check
+# (tools/check_layering.py, ctest layering_check) reads the declarations from BUILD/layers.txt.
+function(formflight_declare_layer name path)
+  list(JOIN ARGN " " layers)
+  set_property(GLOBAL APPEND PROPERTY FORMFLIGHT_LAYERS "${name} ${path} ${layers}")
+endfunction()
+
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(app)
+
+get_property(FORMFLIGHT_LAYER_LINES GLOBAL PROPERTY FORMFLIGHT_LAYERS)
+list(JOIN FORMFLIGHT_LAYER_LINES "\n" FORMFLIGHT_LAYER_TEXT)
+file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/layers.txt CONTENT "${FORMFLIGHT_LAYER_TEXT}\n" @ONLY)
 
 if(PROJECT_IS_TOP_LEVEL)
   include(CTest)

@@ -3,7 +3,7 @@
 #include <exception>
 #include <string>
 
-#include "app/commands.hpp"
+#include "app/cli/commands.hpp"
 
 int main(int argc, char** argv) {
   CLI::App root{"formflight: quasi-satellite formation flight with weak thrusters (Mikkola & Prioroc)"};
@@ -19,7 +19,6 @@ int main(int argc, char** argv) {
   ff::add_live_command(root, exit_code);
   ff::add_export_command(root, exit_code);
   ff::add_sweep_command(root, exit_code);
-  ff::add_live_bench_command(*root.get_subcommand("bench"), exit_code);
   try {
     root.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,12 +1,12 @@
 // The cost of sim/det_math.hpp against glibc's libm (whose variants depend on the CPU), and of
-// the Sun and Moon series (sim/solar_system_series.hpp) that use it. Results: docs/PERFORMANCE.md.
+// the Sun and Moon series (sim/ephemeris/solar_system_series.hpp) that use it. Results: docs/PERFORMANCE.md.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <vector>
 
 #include "sim/det_math.hpp"
-#include "sim/solar_system_series.hpp"
+#include "sim/ephemeris/solar_system_series.hpp"
 
 namespace {
 

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "sim/point_mass.hpp"
-#include "sim/spherical_harmonics.hpp"
-#include "sim/third_body.hpp"
-#include "sim/thrust.hpp"
+#include "sim/gravity/point_mass.hpp"
+#include "sim/gravity/spherical_harmonics.hpp"
+#include "sim/gravity/third_body.hpp"
+#include "sim/thrust/thrust.hpp"
 
 namespace {
 

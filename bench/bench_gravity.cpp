@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/spherical_harmonics.hpp"
+#include "sim/gravity/spherical_harmonics.hpp"
 
 namespace {
 

@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "sim/dop853.hpp"
-#include "sim/gauss_jackson.hpp"
-#include "sim/j2_gravity.hpp"
+#include "sim/gravity/j2_gravity.hpp"
+#include "sim/gravity/point_mass.hpp"
+#include "sim/integrators/dop853.hpp"
+#include "sim/integrators/gauss_jackson.hpp"
 #include "sim/kepler.hpp"
-#include "sim/point_mass.hpp"
 #include "sim/units.hpp"
 
 namespace {

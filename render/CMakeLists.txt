@@ -20,3 +20,4 @@ target_include_directories(formflight_render SYSTEM PUBLIC ${GLM_INCLUDE_DIR} ${
 # program passes its own folder in RenderAssets.
 target_compile_definitions(formflight_render PRIVATE FORMFLIGHT_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 target_link_libraries(formflight_render PUBLIC formflight_sim PRIVATE PkgConfig::OSMESA PkgConfig::EGL PkgConfig::IMGUI)
+formflight_declare_layer(render render sim)

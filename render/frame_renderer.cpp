@@ -10,11 +10,11 @@
 #include "render/earth_mesh.hpp"
 #include "render/earth_texture.hpp"
 #include "render/hill_panel.hpp"
+#include "render/label_batch.hpp"
 #include "render/line_batch.hpp"
 #include "render/marker_batch.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/orbit_camera.hpp"
-#include "render/overlay_batch.hpp"
 #include "render/palette.hpp"
 #include "render/shader_program.hpp"
 #include "render/text_renderer.hpp"
@@ -58,7 +58,7 @@ struct FrameRenderer::Impl {
         earth_program(gl, assets.shader_dir, "earth"),
         line_program(gl, assets.shader_dir, "line", ShaderStages::vertex_geometry_fragment),
         marker_program(gl, assets.shader_dir, "marker", ShaderStages::vertex_geometry_fragment),
-        overlay_program(gl, assets.shader_dir, "overlay"),
+        label_program(gl, assets.shader_dir, "label"),
         earth_mesh(gl),
         earth_texture(gl, assets.earth_texture),
         text(gl, assets.font, style.font_px),
@@ -198,10 +198,10 @@ struct FrameRenderer::Impl {
     emit_view_labels();
     const glm::mat4 projection = pixel_projection(w, h);
     const glm::vec2 frame(static_cast<float>(w), static_cast<float>(h));
-    backgrounds.draw(overlay_program, projection, text.atlas());
+    backgrounds.draw(label_program, projection, text.atlas());
     lines_2d.draw(line_program, projection, frame, style.line_px);
     markers_2d.draw(marker_program, projection, frame, 0.8f * style.marker_px, style.marker_outline_px);
-    labels.draw(overlay_program, projection, text.atlas());
+    labels.draw(label_program, projection, text.atlas());
   }
 
   GlContext& context;
@@ -209,17 +209,17 @@ struct FrameRenderer::Impl {
   RenderSettings settings;
   FrameStyle style;
   OffscreenTarget target;
-  ShaderProgram earth_program, line_program, marker_program, overlay_program;
+  ShaderProgram earth_program, line_program, marker_program, label_program;
   EarthMesh earth_mesh;
   EarthTexture earth_texture;
   TextRenderer text;
   std::vector<TrailBuffer> trails_3d;
   LineBatch lines_3d;
   MarkerBatch markers_3d;
-  OverlayBatch backgrounds;
+  LabelBatch backgrounds;
   LineBatch lines_2d;
   MarkerBatch markers_2d;
-  OverlayBatch labels;
+  LabelBatch labels;
   HillPanel hill;
   PixelRect view, panel;
   Snapshot current;

@@ -9,9 +9,9 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "render/label_batch.hpp"
 #include "render/line_batch.hpp"
 #include "render/marker_batch.hpp"
-#include "render/overlay_batch.hpp"
 #include "render/pixel_rect.hpp"
 #include "render/render_settings.hpp"
 #include "render/text_renderer.hpp"
@@ -33,10 +33,10 @@ struct FrameStyle {
 
 // The batches a layer writes its primitives into (frame pixels, top-down).
 struct OverlayLayers {
-  OverlayBatch& backgrounds;  // drawn first
+  LabelBatch& backgrounds;  // drawn first
   LineBatch& lines;
   MarkerBatch& markers;
-  OverlayBatch& labels;  // drawn last
+  LabelBatch& labels;  // drawn last
   const TextRenderer& text;
 };
 

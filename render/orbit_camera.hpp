@@ -9,7 +9,7 @@
 
 #include "render/pixel_rect.hpp"
 #include "render/render_settings.hpp"
-#include "sim/relative_motion.hpp"
+#include "sim/diagnostics/relative_motion.hpp"
 #include "sim/vec3.hpp"
 
 namespace ff::render {

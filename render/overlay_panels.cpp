@@ -10,7 +10,7 @@
 #include <string>
 
 #include "render/palette.hpp"
-#include "sim/epoch.hpp"
+#include "sim/ephemeris/epoch.hpp"
 #include "sim/units.hpp"
 
 namespace ff::render {

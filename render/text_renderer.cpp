@@ -133,7 +133,7 @@ float TextRenderer::width_px(std::string_view utf8) const {
   return width;
 }
 
-void TextRenderer::add_text(OverlayBatch& batch, float x, float y_top, std::string_view utf8, const Colour& colour,
+void TextRenderer::add_text(LabelBatch& batch, float x, float y_top, std::string_view utf8, const Colour& colour,
                             HAlign align) const {
   if (!available()) return;
   const float width = width_px(utf8);

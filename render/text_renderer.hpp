@@ -1,7 +1,7 @@
 #pragma once
 // Labels from a TrueType font: stb_truetype rasterises the glyphs once into an atlas texture
 // (2x horizontal oversampling for sub-pixel positions), and text becomes textured quads in an
-// OverlayBatch. Covers printable ASCII and a few symbols (° ± × − → ↑ Δ θ). A missing or
+// LabelBatch. Covers printable ASCII and a few symbols (° ± × − → ↑ Δ θ). A missing or
 // unreadable font leaves available() false, warning() saying why, and add_text() drawing
 // nothing: the frame is still rendered, without labels.
 #include <filesystem>
@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "render/overlay_batch.hpp"
+#include "render/label_batch.hpp"
 
 namespace ff::render {
 
@@ -32,7 +32,7 @@ class TextRenderer {
   // Advance width of a UTF-8 string in pixels (0 without a font); unknown characters count as '?'.
   float width_px(std::string_view utf8) const;
   // Adds the string with the top of its line box at y_top and x aligned as asked.
-  void add_text(OverlayBatch& batch, float x, float y_top, std::string_view utf8, const Colour& colour,
+  void add_text(LabelBatch& batch, float x, float y_top, std::string_view utf8, const Colour& colour,
                 HAlign align = HAlign::left) const;
 
  private:

@@ -13,7 +13,7 @@
 // argument reductions and the leading terms of each series, so that the only large error is the
 // final rounding to double.
 //
-// Accuracy (tests/test_det_math.cpp, against the x87 long double functions over millions of
+// Accuracy (tests/sim/test_det_math.cpp, against the x87 long double functions over millions of
 // arguments, and against glibc's double functions): every function below is within 1 ulp of the
 // exact result, and in the measured worst case within 0.51 ulp (nearly always the correctly
 // rounded double). sin, cos and sincos keep this accuracy for |x| < 2^20 pi/2 (about 1.6e6 rad;

@@ -2,12 +2,12 @@
 
 #include <stdexcept>
 
-#include "sim/gravity_field.hpp"
-#include "sim/j2_gravity.hpp"
-#include "sim/point_mass.hpp"
-#include "sim/spherical_harmonics.hpp"
-#include "sim/third_body.hpp"
-#include "sim/thrust.hpp"
+#include "sim/gravity/gravity_field.hpp"
+#include "sim/gravity/j2_gravity.hpp"
+#include "sim/gravity/point_mass.hpp"
+#include "sim/gravity/spherical_harmonics.hpp"
+#include "sim/gravity/third_body.hpp"
+#include "sim/thrust/thrust.hpp"
 
 namespace ff {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "sim/thrust.hpp"
+#include "sim/thrust/thrust.hpp"
 
 namespace ff {
 

@@ -4,7 +4,7 @@
 
 namespace ff {
 
-// impact, collision and hyperbolic are physical events located in time (sim/event_locator.hpp);
+// impact, collision and hyperbolic are physical events located in time (sim/integrators/event_locator.hpp);
 // non_finite and step_collapse are failures of the integration at the last good state.
 enum class RunStatus { ok, impact, non_finite, step_collapse, collision, hyperbolic };
 // "ok", "impact", "non_finite", "step_collapse", "collision", "hyperbolic" (summary.json's status).

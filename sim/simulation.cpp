@@ -4,7 +4,7 @@
 #include <utility>
 
 #include "sim/force_builder.hpp"
-#include "sim/integrator_support.hpp"
+#include "sim/integrators/integrator_support.hpp"
 
 namespace ff {
 

@@ -11,7 +11,7 @@
 #include "sim/acceleration.hpp"
 #include "sim/force_model.hpp"
 #include "sim/formation_state.hpp"
-#include "sim/integrator.hpp"
+#include "sim/integrators/integrator.hpp"
 #include "sim/model_config.hpp"
 #include "sim/parameter_change.hpp"
 

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "sim/diagnostics/relative_motion.hpp"
 #include "sim/model_config.hpp"
-#include "sim/relative_motion.hpp"
 #include "sim/vec3.hpp"
 
 namespace ff {

@@ -3,7 +3,7 @@
 // so a double comes back bit for bit (NaN payloads and signed zeros included) and a restored
 // integrator continues exactly like the one that was saved. The layout is that of the host
 // (byte order, IEEE 754 doubles): a checkpoint is read back on the machine type that wrote it,
-// and the file header records the byte order (app/checkpoint_file.hpp). No I/O here: the
+// and the file header records the byte order (app/io/checkpoint.hpp). No I/O here: the
 // writer fills a byte string, the reader checks every read against the end of its bytes.
 #include <cstddef>
 #include <cstdint>

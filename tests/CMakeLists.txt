@@ -1,43 +1,105 @@
-# Every tests/test_*.cpp is one GoogleTest executable in the default (fast) suite;
-# every tests/long/test_*.cpp is in the "long" label, which CI does not run by default
-# (run it with: ctest --test-dir build -L long).
+# The tests mirror the layers (docs/ARCHITECTURE.md): tests/sim/ and tests/render/ test the
+# libraries of sim/ and render/, tests/app/LIB/ the app library LIB in process, tests/cli/ start the
+# built binary (only they, and tests/long/, depend on it), tests/support/ holds the shared helpers,
+# tests/data/ the golden images and replay hashes. Every test_*.cpp is one GoogleTest executable
+# that links the formflight libraries whose headers it includes (directly or through support/
+# headers) and no other. tests/long/ is the "long" label, which CI runs only in its release pass
+# (ctest --test-dir build -L long); everything else is "fast" unless it says otherwise.
 find_package(GTest REQUIRED)
 pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
+# support/video_decoder.hpp decodes MP4s with FFmpeg directly.
+pkg_check_modules(TEST_FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil)
 
-add_library(formflight_test_support INTERFACE)
-target_compile_definitions(formflight_test_support INTERFACE
-  FORMFLIGHT_ASSET_DIR="${FORMFLIGHT_ASSET_DIR}"
-  FORMFLIGHT_BINARY="$<TARGET_FILE:formflight>")
-target_link_libraries(formflight_test_support INTERFACE
-  formflight_sim formflight_render formflight_app_core GTest::gtest GTest::gtest_main PkgConfig::GEOGRAPHICLIB PkgConfig::ERFA)
+# The libraries that SOURCE uses: formflight_X for each app/X/, sim/ or render/ header it includes,
+# directly or through tests/support/ headers, and FFmpeg for <libav...> headers.
+function(formflight_test_libraries source out)
+  set(pending ${source})
+  set(seen "")
+  set(libraries "")
+  while(pending)
+    list(POP_FRONT pending file)
+    if(file IN_LIST seen)
+      continue()
+    endif()
+    list(APPEND seen ${file})
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+    file(STRINGS ${file} lines REGEX "^#include [\"<]")
+    foreach(line IN LISTS lines)
+      string(REGEX REPLACE "^#include \"([^\"]+)\".*" "\\1" header "${line}")
+      if(NOT line MATCHES "^#include \"")
+        set(header "")
+      endif()
+      if(header MATCHES "^support/")
+        list(APPEND pending ${CMAKE_CURRENT_SOURCE_DIR}/${header})
+      elseif(header MATCHES "^app/([a-z_]+)/")
+        list(APPEND libraries formflight_${CMAKE_MATCH_1})
+      elseif(header MATCHES "^(sim|render)/")
+        list(APPEND libraries formflight_${CMAKE_MATCH_1})
+      elseif(line MATCHES "^#include <libav")
+        list(APPEND libraries PkgConfig::TEST_FFMPEG)
+      endif()
+    endforeach()
+  endwhile()
+  list(REMOVE_DUPLICATES libraries)
+  set(${out} ${libraries} PARENT_SCOPE)
+endfunction()
 
-function(formflight_add_tests glob label timeout)
-  file(GLOB sources CONFIGURE_DEPENDS ${glob})
+# formflight_add_tests(FOLDER LABEL TIMEOUT [ALLOWED lib...] [BINARY]): one test per FOLDER/test_*.cpp.
+# ALLOWED: the only formflight libraries the folder's tests may use (a configure error otherwise).
+# BINARY: the tests start the built program (FORMFLIGHT_BINARY) and so depend on it.
+function(formflight_add_tests folder label timeout)
+  cmake_parse_arguments(PARSE_ARGV 3 ARG "BINARY" "" "ALLOWED")
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp)
   foreach(source IN LISTS sources)
     get_filename_component(name ${source} NAME_WE)
     if(label STREQUAL "long")
       set(name "long_${name}")
     endif()
+    formflight_test_libraries(${source} libraries)
+    if(ARG_ALLOWED)
+      foreach(library IN LISTS libraries)
+        if(NOT library IN_LIST ARG_ALLOWED)
+          message(FATAL_ERROR "${source}: tests in tests/${folder}/ may use only ${ARG_ALLOWED}, not ${library}")
+        endif()
+      endforeach()
+    endif()
     add_executable(${name} ${source})
-    target_link_libraries(${name} PRIVATE formflight_test_support)
-    add_dependencies(${name} formflight)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
+    target_compile_definitions(${name} PRIVATE FORMFLIGHT_ASSET_DIR="${FORMFLIGHT_ASSET_DIR}")
+    target_link_libraries(${name} PRIVATE ${libraries} GTest::gtest GTest::gtest_main PkgConfig::GEOGRAPHICLIB
+                                          PkgConfig::ERFA Eigen3::Eigen)
+    if(ARG_BINARY)
+      target_compile_definitions(${name} PRIVATE FORMFLIGHT_BINARY="$<TARGET_FILE:formflight>")
+      add_dependencies(${name} formflight)
+    endif()
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout})
   endforeach()
 endfunction()
 
-formflight_add_tests(${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp fast 300)
-formflight_add_tests(${CMAKE_CURRENT_SOURCE_DIR}/long/test_*.cpp long 7200)
+formflight_add_tests(sim fast 300 ALLOWED formflight_sim)
+formflight_add_tests(render fast 300 ALLOWED formflight_sim formflight_render)
+foreach(library IN ITEMS io interchange scenario run frames replay live paper sweep bench)
+  formflight_add_tests(app/${library} fast 300)
+endforeach()
+formflight_add_tests(cli fast 300 BINARY)
+formflight_add_tests(long long 7200 BINARY)
+
 # test_sim_objects reads the built library with nm and objdump: label "objects" as well, which the
 # sanitized pass (tools/ci_reliability.sh) skips, as its archive is another compiler's.
 set_tests_properties(test_sim_objects PROPERTIES LABELS "fast;objects")
 target_compile_definitions(test_sim_objects PRIVATE FORMFLIGHT_SIM_LIBRARY="$<TARGET_FILE:formflight_sim>")
+add_dependencies(test_sim_objects formflight_sim)
+# The Slurm and GNU parallel campaign tests start external programs (a real single-node cluster).
+set_tests_properties(test_sweep_cluster PROPERTIES LABELS cluster TIMEOUT 600
+                     ENVIRONMENT "FORMFLIGHT_SLURM_CLUSTER_SCRIPT=${PROJECT_SOURCE_DIR}/tools/slurm_test_cluster.sh")
 
 # Designed to fail: the hostile-client suite's slow-client check against a server whose request
 # deadline the test's own build raises to a minute (FORMFLIGHT_HOSTILE_RAISED_LIMIT).
-add_executable(test_live_hostile_raised ${CMAKE_CURRENT_SOURCE_DIR}/test_live_hostile.cpp)
-target_link_libraries(test_live_hostile_raised PRIVATE formflight_test_support)
-target_compile_definitions(test_live_hostile_raised PRIVATE FORMFLIGHT_HOSTILE_RAISED_LIMIT)
+add_executable(test_live_hostile_raised ${CMAKE_CURRENT_SOURCE_DIR}/app/live/test_live_hostile.cpp)
+target_include_directories(test_live_hostile_raised PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_live_hostile_raised PRIVATE formflight_live GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_live_hostile_raised PRIVATE FORMFLIGHT_HOSTILE_RAISED_LIMIT FORMFLIGHT_ASSET_DIR="${FORMFLIGHT_ASSET_DIR}")
 add_test(NAME test_live_hostile_raised COMMAND test_live_hostile_raised --gtest_filter=LiveHostile.SlowClients*)
 set_tests_properties(test_live_hostile_raised PROPERTIES LABELS fast TIMEOUT 120 WILL_FAIL TRUE)
 
@@ -94,19 +156,20 @@ elseif(FORMFLIGHT_REQUIRE_E2E)
   message(FATAL_ERROR "FORMFLIGHT_REQUIRE_E2E: clang-format not found (tools/setup.sh --tests installs it)")
 endif()
 
-# Campaigns (app/sweep/): tests/sweep/test_*.cpp link the sweep library. The Slurm and GNU
-# parallel tests start external programs (a real single-node cluster): label "cluster".
-file(GLOB FORMFLIGHT_SWEEP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sweep/test_*.cpp)
-foreach(source IN LISTS FORMFLIGHT_SWEEP_TESTS)
-  get_filename_component(name ${source} NAME_WE)
-  add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE formflight_test_support formflight_sweep)
-  add_dependencies(${name} formflight)
-  add_test(NAME ${name} COMMAND ${name})
-  if(name MATCHES "cluster")
-    set_tests_properties(${name} PROPERTIES LABELS cluster TIMEOUT 600
-                         ENVIRONMENT "FORMFLIGHT_SLURM_CLUSTER_SCRIPT=${PROJECT_SOURCE_DIR}/tools/slurm_test_cluster.sh")
-  else()
-    set_tests_properties(${name} PROPERTIES LABELS fast TIMEOUT 300)
-  endif()
-endforeach()
+# The layering check (label "lint"): every file of sim/, render/ and app/ includes only headers of
+# its own layer and of the layers its library declares (BUILD/layers.txt, from CMake). Its twins run
+# it over tests/data/layering_violations/, a small tree with one violation of each kind, and must
+# find all of them (a check that cannot fail would pass them).
+if(Python3_Interpreter_FOUND)
+  add_test(NAME layering_check COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layering.py
+           --layers ${PROJECT_BINARY_DIR}/layers.txt --root ${PROJECT_SOURCE_DIR})
+  set(violations ${CMAKE_CURRENT_SOURCE_DIR}/data/layering_violations)
+  add_test(NAME layering_check_finds_violations COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layering.py
+           --layers ${violations}/layers.txt --root ${violations})
+  add_test(NAME layering_check_finds_cycle COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layering.py
+           --layers ${violations}/layers_cycle.txt --root ${violations})
+  set_tests_properties(layering_check layering_check_finds_violations layering_check_finds_cycle PROPERTIES LABELS lint TIMEOUT 60)
+  set_tests_properties(layering_check_finds_violations PROPERTIES PASS_REGULAR_EXPRESSION
+    "app/io/file.cpp:2:10: layer io includes .*app/scenario/reader.hpp:4:10: layer scenario includes .*app/stray/stray.hpp:1:1: belongs to no declared layer.*sim/orbit.hpp:3:10: layer sim includes .*check_layering: 4 layering violations")
+  set_tests_properties(layering_check_finds_cycle PROPERTIES PASS_REGULAR_EXPRESSION "the layers have a cycle: (render -> sim -> render|sim -> render -> sim)")
+endif()

@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
-"""Writes sim/earth_orbit_terms.inc: the largest terms of the Sun-to-Earth series of ERFA's
+"""Writes sim/ephemeris/earth_orbit_terms.inc: the largest terms of the Sun-to-Earth series of ERFA's
 eraEpv00 (src/epv00.c of liberfa/erfa, itself SOFA's iauEpv00: a fit of a simplified VSOP2000 to
 JPL DE405, 1900-2100). The coefficients are data; this script only selects and reformats them.
 
 Kept: the terms whose amplitude times 100^p (p = power of t, t in Julian years, so the largest
 size of the term over 1900-2100) is at least 3e-9 au (0.45 km).
 
-    python3 tools/extract_epv00_terms.py path/to/epv00.c > sim/earth_orbit_terms.inc
+    python3 tools/extract_epv00_terms.py path/to/epv00.c > sim/ephemeris/earth_orbit_terms.inc
 """
 import re
 import sys

@@ -9,8 +9,8 @@
 
 #include "app/interchange/trajectory_oem.hpp"
 #include "render/palette.hpp"
-#include "sim/epoch.hpp"
-#include "sim/time_scale.hpp"
+#include "sim/ephemeris/epoch.hpp"
+#include "sim/ephemeris/time_scale.hpp"
 #include "sim/units.hpp"
 
 namespace ff {

@@ -1,9 +1,9 @@
 #include "app/interchange/oem_import.hpp"
 
 #include "app/interchange/oem_interpolation.hpp"
-#include "sim/earth_rotation.hpp"
-#include "sim/epoch.hpp"
-#include "sim/time_scale.hpp"
+#include "sim/ephemeris/earth_rotation.hpp"
+#include "sim/ephemeris/epoch.hpp"
+#include "sim/ephemeris/time_scale.hpp"
 #include "sim/units.hpp"
 
 namespace ff::oem {

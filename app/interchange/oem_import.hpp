@@ -2,13 +2,13 @@
 // The state of one object of an OEM at an epoch, in the simulation's inertial frame: the segment
 // of that OBJECT_NAME (or, when several have it, the one that covers the epoch) is interpolated
 // as it says (oem_interpolation.hpp) and turned into GCRF axes: EME2000 by the inverse frame
-// bias, an ITRF by the model's Earth rotation at the epoch (sim/reference_frame.hpp), GCRF and
+// bias, an ITRF by the model's Earth rotation at the epoch (sim/ephemeris/reference_frame.hpp), GCRF and
 // ICRF (centred at the Earth) as they are.
 #include <filesystem>
 #include <string>
 
 #include "app/interchange/oem_reader.hpp"
-#include "sim/reference_frame.hpp"
+#include "sim/ephemeris/reference_frame.hpp"
 
 namespace ff::oem {
 

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "sim/epoch.hpp"
+#include "sim/ephemeris/epoch.hpp"
 #include "sim/units.hpp"
 
 namespace ff::oem {

@@ -12,7 +12,7 @@
 // pushed inward at the segment's ends; fewer when the segment has fewer samples). Times are
 // seconds from the window's middle sample, so long segments lose no resolution.
 #include "app/interchange/oem_message.hpp"
-#include "sim/reference_frame.hpp"
+#include "sim/ephemeris/reference_frame.hpp"
 
 namespace ff::oem {
 

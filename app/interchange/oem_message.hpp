@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "sim/ephemeris/time_scale.hpp"
 #include "sim/model_config.hpp"
-#include "sim/time_scale.hpp"
 #include "sim/vec3.hpp"
 
 namespace ff::oem {

@@ -8,7 +8,7 @@
 #include <optional>
 #include <sstream>
 
-#include "sim/epoch.hpp"
+#include "sim/ephemeris/epoch.hpp"
 
 namespace ff::oem {
 

@@ -1,6 +1,6 @@
 #pragma once
 // The sampled states of a run, kept for the trajectory files (OEM, CZML): for each sample time
-// the inertial (GCRF-aligned, sim/reference_frame.hpp) positions and velocities of all
+// the inertial (GCRF-aligned, sim/ephemeris/reference_frame.hpp) positions and velocities of all
 // satellites in paper units. A 1e5 tu run sampled at 0.5 tu keeps 2e5 samples, 9.6 MB per
 // satellite; runs keep one only when a trajectory file was asked for.
 #include <cstddef>

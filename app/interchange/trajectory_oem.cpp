@@ -7,9 +7,9 @@
 #include <stdexcept>
 
 #include "app/interchange/oem_interpolation.hpp"
-#include "sim/earth_rotation.hpp"
-#include "sim/epoch.hpp"
-#include "sim/reference_frame.hpp"
+#include "sim/ephemeris/earth_rotation.hpp"
+#include "sim/ephemeris/epoch.hpp"
+#include "sim/ephemeris/reference_frame.hpp"
 #include "sim/units.hpp"
 
 namespace ff {

@@ -1,7 +1,7 @@
 #pragma once
 // An OEM of a run's trajectory: one segment per satellite (OBJECT_NAME SATk, OBJECT_ID
 // FORMFLIGHT-k), in TT, in the frame asked for:
-//   GCRF: the simulation's own inertial frame (sim/reference_frame.hpp says why it is GCRF);
+//   GCRF: the simulation's own inertial frame (sim/ephemeris/reference_frame.hpp says why it is GCRF);
 //   EME2000: GCRF turned by the IAU 2000 frame bias;
 //   ITRF: the model's Earth-fixed frame (rotation about the inertial z axis by the IAU 2000 Earth
 //     rotation angle of each sample's date, the angle that the model's field starts from; the

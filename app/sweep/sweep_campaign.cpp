@@ -8,8 +8,8 @@
 #include <sstream>
 #include <thread>
 
-#include "app/atomic_file.hpp"
-#include "app/state_hash.hpp"
+#include "app/io/atomic_file.hpp"
+#include "app/io/state_hash.hpp"
 #include "app/sweep/sweep_report.hpp"
 #include "app/sweep/sweep_run.hpp"
 

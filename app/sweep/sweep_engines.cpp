@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "app/atomic_file.hpp"
-#include "app/bench_process.hpp"
-#include "app/progress.hpp"
+#include "app/io/atomic_file.hpp"
+#include "app/io/child_process.hpp"
+#include "app/io/progress.hpp"
 
 namespace ff::sweep {
 

@@ -9,9 +9,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/atomic_file.hpp"
-#include "app/commands.hpp"
-#include "app/json_writer.hpp"
+#include "app/io/atomic_file.hpp"
+#include "app/io/json_writer.hpp"
+#include "app/io/version.hpp"
 
 namespace ff::sweep {
 

@@ -4,11 +4,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/json_writer.hpp"
-#include "app/number_format.hpp"
-#include "app/scenario_setup.hpp"
-#include "app/state_hash.hpp"
-#include "sim/thrust_noise.hpp"
+#include "app/io/json_writer.hpp"
+#include "app/io/number_format.hpp"
+#include "app/io/state_hash.hpp"
+#include "app/scenario/scenario_setup.hpp"
+#include "sim/thrust/thrust_noise.hpp"
 
 namespace ff::sweep {
 

@@ -16,7 +16,7 @@
 
 #include <toml++/toml.h>
 
-#include "app/scenario.hpp"
+#include "app/scenario/scenario.hpp"
 #include "app/sweep/sweep_spec.hpp"
 
 namespace ff::sweep {

@@ -7,10 +7,10 @@
 #include <map>
 #include <sstream>
 
-#include "app/atomic_file.hpp"
-#include "app/number_format.hpp"
-#include "app/paper_plot.hpp"
-#include "app/paper_report.hpp"
+#include "app/io/atomic_file.hpp"
+#include "app/io/number_format.hpp"
+#include "app/paper/paper_plot.hpp"
+#include "app/paper/paper_report.hpp"
 #include "app/sweep/sweep_plan.hpp"
 #include "app/sweep/sweep_run.hpp"
 

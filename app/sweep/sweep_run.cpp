@@ -1,15 +1,16 @@
 #include "app/sweep/sweep_run.hpp"
+#include "app/run/timeseries_csv.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <limits>
 
-#include "app/atomic_file.hpp"
-#include "app/number_format.hpp"
-#include "app/run_summary.hpp"
-#include "app/scenario_setup.hpp"
+#include "app/io/atomic_file.hpp"
+#include "app/io/number_format.hpp"
+#include "app/run/run_summary.hpp"
+#include "app/scenario/scenario_setup.hpp"
 #include "sim/simulation.hpp"
-#include "sim/thrust.hpp"
+#include "sim/thrust/thrust.hpp"
 #include "sim/units.hpp"
 
 namespace ff::sweep {

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "app/run_statistics.hpp"
-#include "app/scenario.hpp"
+#include "app/scenario/scenario.hpp"
 #include "app/sweep/sweep_spec.hpp"
+#include "sim/diagnostics/run_statistics.hpp"
 
 namespace ff::sweep {
 

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/toml_reader.hpp"
+#include "app/scenario/toml_reader.hpp"
 
 namespace ff::sweep {
 

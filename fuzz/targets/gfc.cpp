@@ -1,4 +1,4 @@
-// The ICGEM gravity-field reader (sim/gravity_field.cpp): every input is either refused with a
+// The ICGEM gravity-field reader (sim/gravity/gravity_field.cpp): every input is either refused with a
 // GfcError (FILE:LINE:COL: message) or read into a field with all coefficients finite. The reader
 // takes a path, so the bytes go into an anonymous in-memory file (memfd).
 #include <sys/mman.h>
@@ -9,7 +9,7 @@
 #include <string>
 
 #include "fuzz/fuzz_target.hpp"
-#include "sim/gravity_field.hpp"
+#include "sim/gravity/gravity_field.hpp"
 
 FORMFLIGHT_FUZZ_TARGET(gfc) {
   const int fd = ::memfd_create("fuzz.gfc", 0);

@@ -10,7 +10,7 @@
 #include "app/interchange/oem_reader.hpp"
 #include "app/interchange/oem_writer.hpp"
 #include "fuzz/fuzz_target.hpp"
-#include "sim/epoch.hpp"
+#include "sim/ephemeris/epoch.hpp"
 
 FORMFLIGHT_FUZZ_TARGET(oem) {
   ff::oem::Message m;

@@ -2,9 +2,9 @@
 // (app/replay_timeline: the scenario, frame times, widget names, ramps): every input is either
 // refused with a ReplayError or ScenarioError (FILE:LINE:COL: message) or gives a timeline.
 // Includes resolve against assets/replays/, as for the examples that seed the corpus.
-#include "app/replay_parser.hpp"
-#include "app/replay_timeline.hpp"
-#include "app/scenario.hpp"
+#include "app/replay/replay_parser.hpp"
+#include "app/replay/replay_timeline.hpp"
+#include "app/scenario/scenario.hpp"
 #include "fuzz/fuzz_target.hpp"
 
 FORMFLIGHT_FUZZ_TARGET(replay) {

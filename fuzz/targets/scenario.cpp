@@ -1,8 +1,8 @@
 // The scenario parser (app/scenario*.cpp, app/toml_reader) and the set-up built from what it
 // accepts: every input is either refused with a ScenarioError (FILE:LINE:COL: message) or gives
 // a scenario whose simulation can be built.
-#include "app/scenario.hpp"
-#include "app/scenario_setup.hpp"
+#include "app/scenario/scenario.hpp"
+#include "app/scenario/scenario_setup.hpp"
 #include "fuzz/fuzz_target.hpp"
 #include "sim/simulation.hpp"
 

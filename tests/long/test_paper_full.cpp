@@ -5,9 +5,9 @@
 #include <cmath>
 #include <string>
 
-#include "../paper_report_rows.hpp"
-#include "../process_runner.hpp"
-#include "app/paper_findings.hpp"
+#include "app/paper/paper_findings.hpp"
+#include "support/paper_report_rows.hpp"
+#include "support/process_runner.hpp"
 
 namespace ff {
 namespace {

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <string>
 
-#include "app/run_statistics.hpp"
+#include "sim/diagnostics/run_statistics.hpp"
 #include "sim/formation.hpp"
 #include "sim/simulation.hpp"
 #include "sim/units.hpp"

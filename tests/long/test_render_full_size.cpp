@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "../process_runner.hpp"
-#include "../test_video_writer_decode.hpp"
+#include "support/process_runner.hpp"
+#include "support/video_decoder.hpp"
 
 namespace ff::test {
 namespace {

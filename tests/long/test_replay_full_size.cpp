@@ -1,6 +1,6 @@
 // Full-size replays (label "long"): every example replay whole, at its own size (1280x720),
 // through the command into an MP4, decoded back (frame count and size); every frame's sim hash
-// against tests/replay_hashes/NAME_full.txt, and the first frames' against the 320x180 run of
+// against tests/data/replay_hashes/NAME_full.txt, and the first frames' against the 320x180 run of
 // the fast suite (NAME.txt): the frame size does not change the simulation. The epsilon sweep
 // drags a slider, whose value depends on the frame size (docs/REPLAY.md), so its first frames are
 // compared only up to the first drag's release. FORMFLIGHT_UPDATE_GOLDEN=1 rewrites NAME_full.txt.
@@ -10,15 +10,16 @@
 #include <sstream>
 #include <string>
 
-#include "../process_runner.hpp"
-#include "../test_replay_support.hpp"
-#include "../test_video_writer_decode.hpp"
+#include "support/process_runner.hpp"
+#include "support/replay_support.hpp"
+#include "support/video_decoder.hpp"
 
 namespace ff::test {
 namespace {
 
 std::filesystem::path hashes(const std::string& file) {
-  return (std::filesystem::path(FORMFLIGHT_ASSET_DIR) / ".." / "tests" / "replay_hashes" / file).lexically_normal();
+  return (std::filesystem::path(FORMFLIGHT_ASSET_DIR) / ".." / "tests" / "data" / "replay_hashes" / file)
+      .lexically_normal();
 }
 
 // The first `lines` lines of a hash listing (the `final` line dropped).

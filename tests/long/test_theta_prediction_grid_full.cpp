@@ -2,7 +2,7 @@
 // J2 scaled by 0.25 to 2 (a degree-2 field with scaled C20), i = 0 to 90 deg, a = 6800 to 8000 km,
 // delta_a and e scaled down together, starts at several arguments of latitude, one and two
 // thrusters. Prints one table row per case. Same tolerances as the default suite's part.
-#include "tests/theta_prediction_grid_support.hpp"
+#include "support/theta_prediction_grid_support.hpp"
 
 namespace ff::test {
 namespace {

@@ -1,0 +1,68 @@
+#include "app/io/atomic_file.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+namespace ff {
+
+namespace {
+std::string errno_text() { return std::strerror(errno); }
+}  // namespace
+
+AtomicFile::AtomicFile(std::filesystem::path final_path) : final_path_(std::move(final_path)) {
+  temp_path_ = final_path_;
+  temp_path_ += ".tmp-" + std::to_string(::getpid());
+  file_ = std::fopen(temp_path_.c_str(), "wb");
+  if (!file_) throw IoError("cannot write " + final_path_.string() + ": " + errno_text());
+}
+
+AtomicFile::~AtomicFile() {
+  if (committed_) return;
+  if (file_) std::fclose(file_);
+  std::error_code ignored;
+  std::filesystem::remove(temp_path_, ignored);
+}
+
+void AtomicFile::fail(const std::string& what) {
+  const std::string message = "cannot write " + final_path_.string() + ": " + what;
+  if (file_) std::fclose(file_);
+  file_ = nullptr;
+  std::error_code ignored;
+  std::filesystem::remove(temp_path_, ignored);
+  throw IoError(message);
+}
+
+void AtomicFile::write(std::string_view bytes) {
+  if (!file_) fail("file already closed");
+  if (bytes.empty()) return;
+  if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) fail(errno_text());
+}
+
+void AtomicFile::commit() {
+  if (!file_) fail("file already closed");
+  if (std::fflush(file_) != 0) fail(errno_text());
+  if (::fsync(::fileno(file_)) != 0) fail(errno_text());
+  std::FILE* f = file_;
+  file_ = nullptr;
+  if (std::fclose(f) != 0) fail(errno_text());
+  if (std::rename(temp_path_.c_str(), final_path_.c_str()) != 0) fail(errno_text());
+  committed_ = true;
+  // Make the rename itself durable.
+  const auto folder = final_path_.has_parent_path() ? final_path_.parent_path() : std::filesystem::path(".");
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+}
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
+  AtomicFile file(path);
+  file.write(bytes);
+  file.commit();
+}
+
+}  // namespace ff

@@ -1,0 +1,3 @@
+#pragma once
+#include "app/scenario/reader.hpp"
+#include "render/frame.hpp"

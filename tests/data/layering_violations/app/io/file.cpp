@@ -1,0 +1,3 @@
+// An io file that includes a sibling it does not list.
+#include "app/scenario/reader.hpp"
+#include "sim/orbit.hpp"

@@ -1,0 +1,2 @@
+// A folder that no library declares.
+int stray();
