@@ -1,5 +1,8 @@
-# formflight_render: the off-screen renderer (OSMesa or EGL, OpenGL 3.3 core). It depends on
-# formflight_sim only for the Snapshot type (sim/snapshot.hpp and the headers it includes).
+# formflight_render: the off-screen renderer (OSMesa or EGL, OpenGL 3.3 core). Of formflight_sim it
+# uses plain data and small helpers only, never the propagation: Snapshot (sim/snapshot.hpp and the
+# headers it includes), sim/units.hpp, Vec3 (sim/vec3.hpp), the Hill frame of the camera
+# (sim/diagnostics/relative_motion.hpp), the overlay's date (sim/ephemeris/epoch.hpp) and
+# ParameterChange (sim/parameter_change.hpp), which the overlay returns.
 # GL entry points are loaded at run time from the context's backend (render/gl_api.hpp), so
 # libGL is not linked: only its headers (GL/glcorearb.h, from libgl-dev) are used.
 # Dear ImGui (Debian's libimgui-dev 1.86, with stb from libstb) draws the overlay; its OpenGL3

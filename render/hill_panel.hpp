@@ -31,7 +31,8 @@ struct FrameStyle {
   static FrameStyle for_height(int height_px);
 };
 
-// The batches a layer writes its primitives into (frame pixels, top-down).
+// The renderer's 2D batches that the Hill panel writes its primitives into (frame pixels, top-down),
+// drawn by FrameRenderer after the 3D view. Not the Dear ImGui overlay (overlay.hpp), drawn on top after draw().
 struct OverlayLayers {
   LabelBatch& backgrounds;  // drawn first
   LineBatch& lines;

@@ -1,6 +1,6 @@
 #pragma once
 // Labels from a TrueType font: stb_truetype rasterises the glyphs once into an atlas texture
-// (2x horizontal oversampling for sub-pixel positions), and text becomes textured quads in an
+// (2x horizontal oversampling for sub-pixel positions), and text becomes textured quads in a
 // LabelBatch. Covers printable ASCII and a few symbols (° ± × − → ↑ Δ θ). A missing or
 // unreadable font leaves available() false, warning() saying why, and add_text() drawing
 // nothing: the frame is still rendered, without labels.

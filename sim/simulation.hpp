@@ -1,8 +1,9 @@
 #pragma once
 // A running formation: the force model, the integrator and the current state, advanced to
 // requested times, with parameter changes applied at chosen instants. No threads, no I/O (other
-// than reading the gravity field file when harmonics are chosen): the app drives it, the renderer
-// reads its states.
+// than reading the gravity field file when harmonics are chosen): the app drives it from one thread
+// at a time (a command's own, or a simulation thread of app/frames or app/live), the renderer reads
+// Snapshots made from it.
 #include <cstdint>
 #include <memory>
 #include <string>

@@ -1,7 +1,8 @@
 #pragma once
 // An immutable picture of a running formation at one instant: all the renderer and the
-// overlay may know about the simulation. Produced by the simulation side (app), consumed by
-// render/ (which depends on sim only through this type).
+// overlay may know about the running simulation. Made by simulation_snapshot
+// (app/frames/snapshot_producer.hpp), consumed by render/, which otherwise takes only plain data
+// and helpers from sim (units, Vec3, the Hill frame, epoch formatting, ParameterChange).
 #include <cstdint>
 #include <vector>
 

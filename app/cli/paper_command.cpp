@@ -6,13 +6,52 @@
 // event, 130/143 SIGINT/SIGTERM (finished experiments kept for --resume).
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/long_command.hpp"
 #include "app/io/atomic_file.hpp"
 #include "app/io/checkpoint.hpp"
 #include "app/paper/paper_run.hpp"
 
 namespace ff {
+
+namespace {
+
+const LongCommand kPaperCommand("paper");
+
+int run_paper_command(paper::PaperOptions& options, const std::string& out, const std::string& resume) {
+  options.resume = !resume.empty();
+  try {
+    options.out_dir = kPaperCommand.output_folder(out, resume, "--out DIR (or --resume DIR) is required");
+  } catch (const std::invalid_argument& e) {
+    return kPaperCommand.bad_input(e.what());
+  }
+  try {
+    const paper::PaperOutcome outcome = paper::run_paper(options);
+    int exit_code = kExitOk;
+    for (const paper::ExperimentResult& r : outcome.report.results) {
+      if (r.status == "ok") continue;
+      std::fprintf(stderr, "formflight paper: experiment %s stopped: %s\n", r.spec.id.c_str(), r.status.c_str());
+      exit_code = kExitPhysicalEvent;
+    }
+    return exit_code;
+  } catch (const paper::PaperInterrupted& e) {
+    return kPaperCommand.interrupted(
+        e.signal,
+        "; " + std::to_string(e.finished) + " of " + std::to_string(e.total) + " experiments finished and kept",
+        options.out_dir);
+  } catch (const CheckpointError& e) {
+    return kPaperCommand.bad_input(e.what());
+  } catch (const paper::PaperInputError& e) {
+    return kPaperCommand.bad_input(e.what());
+  } catch (const IoError& e) {
+    return kPaperCommand.failure(e.what());
+  }
+}
+
+}  // namespace
 
 void add_paper_command(CLI::App& root, int& exit_code) {
   auto options = std::make_shared<paper::PaperOptions>();
@@ -27,44 +66,7 @@ void add_paper_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--jobs", options->jobs, "experiments run in parallel (default: hardware threads)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", options->quiet, "no progress lines on stderr");
-  cmd->callback([options, out, resume, &exit_code] {
-    options->resume = !resume->empty();
-    if (options->resume && !out->empty() && *out != *resume) {
-      std::fprintf(stderr, "formflight paper: --out and --resume name different folders\n");
-      exit_code = kExitBadInput;
-      return;
-    }
-    if (!options->resume && out->empty()) {
-      std::fprintf(stderr, "formflight paper: --out DIR (or --resume DIR) is required\n");
-      exit_code = kExitBadInput;
-      return;
-    }
-    options->out_dir = options->resume ? *resume : *out;
-    try {
-      const paper::PaperOutcome outcome = paper::run_paper(*options);
-      exit_code = kExitOk;
-      for (const paper::ExperimentResult& r : outcome.report.results) {
-        if (r.status == "ok") continue;
-        std::fprintf(stderr, "formflight paper: experiment %s stopped: %s\n", r.spec.id.c_str(), r.status.c_str());
-        exit_code = kExitPhysicalEvent;
-      }
-    } catch (const paper::PaperInterrupted& e) {
-      std::fprintf(stderr,
-                   "formflight paper: interrupted; %zu of %zu experiments finished and kept; continue with: "
-                   "formflight paper --resume %s\n",
-                   e.finished, e.total, options->out_dir.string().c_str());
-      exit_code = 128 + e.signal;
-    } catch (const CheckpointError& e) {
-      std::fprintf(stderr, "formflight paper: %s\n", e.what());
-      exit_code = kExitBadInput;
-    } catch (const paper::PaperInputError& e) {
-      std::fprintf(stderr, "formflight paper: %s\n", e.what());
-      exit_code = kExitBadInput;
-    } catch (const IoError& e) {
-      std::fprintf(stderr, "formflight paper: %s\n", e.what());
-      exit_code = kExitFailure;
-    }
-  });
+  cmd->callback([options, out, resume, &exit_code] { exit_code = run_paper_command(*options, *out, *resume); });
 }
 
 }  // namespace ff

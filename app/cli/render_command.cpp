@@ -13,8 +13,10 @@
 #include <optional>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/long_command.hpp"
 #include "app/frames/frame_sink.hpp"
 #include "app/frames/frame_size.hpp"
 #include "app/frames/png_sequence_writer.hpp"
@@ -113,217 +115,253 @@ void check_render_limits(const RenderOptions& o, const render::RenderSettings& s
                                 " pixels per frame exceed H.264's largest frame (35651584 pixels, e.g. 8192x4352)");
 }
 
-int render_animation(const RenderOptions& given) {
-  ignore_file_size_signal();  // a file-size limit is reported like a full disk (docs/RELIABILITY.md)
-  RenderOptions o = given;
-  const bool resuming = !o.resume.empty();
+const LongCommand kRenderCommand("render");
+
+// What a render starts from: the options as resolved (a resume's from its checkpoint), the
+// scenario, the frame count and the simulated time per frame.
+struct RenderInputs {
+  RenderOptions o;
+  bool resuming = false;
   RenderCheckpointState resumed;
   std::uint64_t checkpoint_hash = 0;
-  try {
-    if (resuming) {
-      if (is_video_path(o.resume) || is_video_path(o.out))
-        throw std::invalid_argument("MP4 output is not resumable (an MP4 cannot be appended to); render it again");
-      if (!o.out.empty() && o.out != o.resume) throw std::invalid_argument("--out and --resume name different folders");
-      resumed = read_render_checkpoint(o.resume, checkpoint_hash);
-      if (!o.scenario_path.empty() && o.scenario_path != resumed.options.scenario_path)
-        throw std::invalid_argument("the checkpoint in " + o.resume + " is of " + resumed.options.scenario_path +
-                                    ", not " + o.scenario_path);
-      o.out = o.resume;
-      adopt_checkpoint_options(o, resumed.options);
-    } else {
-      if (o.scenario_path.empty()) throw std::invalid_argument("a scenario file is required (or --resume DIR)");
-      if (o.out.empty()) throw std::invalid_argument("--out FILE.mp4|DIR is required (or --resume DIR)");
-      check_output_path(o.out, "--out");
-    }
-    if (!(o.checkpoint_every_s >= 0.0)) throw std::invalid_argument("--checkpoint-every must be >= 0 seconds");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "formflight render: %s\n", e.what());
-    return kExitBadInput;
-  }
   Scenario scenario;
   SimulationSetup setup;
   render::RenderSettings settings;
   long long frames = 0;
   double time_per_frame = 0.0;
-  try {
-    scenario = load_scenario(o.scenario_path, asset_directory());
-    setup = simulation_setup(scenario);
-    settings = settings_from(o);
-    if (o.fps < 1 || o.fps > 240) throw std::invalid_argument("--fps must be 1..240");
-    check_render_limits(o, settings);
-    frames = o.frames > 0 ? o.frames : std::llround(o.duration_s * o.fps);
-    if (frames < 1 || frames > 10'000'000) throw std::invalid_argument("the video needs 1 to 1e7 frames");
-    time_per_frame = o.time_per_frame_tu > 0 ? o.time_per_frame_tu
-                     : o.speed > 0           ? o.speed / o.fps / units::time_unit_s
-                                             : scenario.run.duration_tu / static_cast<double>(frames);
-    if (!(time_per_frame > 0.0) || !std::isfinite(time_per_frame)) throw std::invalid_argument("bad time per frame");
-    if (!(static_cast<double>(frames) * time_per_frame <= kLongestRenderTu))
-      throw std::invalid_argument("the frames span " + short_number(static_cast<double>(frames) * time_per_frame) +
-                                  " tu of simulated time; at most 1e7 tu (the longest scenario duration)");
-    if (resuming)
-      require_same_inputs({"render", checkpoint_hash, o.scenario_path, ""}, render_input_hash(o.scenario_path, setup),
-                          frames_checkpoint_path(o.resume));
-  } catch (const ScenarioError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "formflight render: %s\n", e.what());
-    return kExitBadInput;
+};
+
+// The command line, or the checkpoint of --resume.
+int read_render_options(RenderInputs& in) {
+  RenderOptions& o = in.o;
+  if (in.resuming) {
+    if (is_video_path(o.resume) || is_video_path(o.out))
+      throw std::invalid_argument("MP4 output is not resumable (an MP4 cannot be appended to); render it again");
+    o.out = kRenderCommand.output_folder(o.out, o.resume, "");
+    in.resumed = read_render_checkpoint(o.resume, in.checkpoint_hash);
+    if (!o.scenario_path.empty() && o.scenario_path != in.resumed.options.scenario_path)
+      throw std::invalid_argument("the checkpoint in " + o.resume + " is of " + in.resumed.options.scenario_path +
+                                  ", not " + o.scenario_path);
+    adopt_checkpoint_options(o, in.resumed.options);
+  } else {
+    if (o.scenario_path.empty()) throw std::invalid_argument("a scenario file is required (or --resume DIR)");
+    if (o.out.empty()) throw std::invalid_argument("--out FILE.mp4|DIR is required (or --resume DIR)");
+    check_output_path(o.out, "--out");
   }
+  if (!(o.checkpoint_every_s >= 0.0)) throw std::invalid_argument("--checkpoint-every must be >= 0 seconds");
+  return kExitOk;
+}
+
+// The scenario, the picture's settings, the frame count and the time per frame.
+int read_render_scenario(RenderInputs& in) {
+  const RenderOptions& o = in.o;
+  in.scenario = load_scenario(o.scenario_path, asset_directory());
+  in.setup = simulation_setup(in.scenario);
+  in.settings = settings_from(o);
+  if (o.fps < 1 || o.fps > 240) throw std::invalid_argument("--fps must be 1..240");
+  check_render_limits(o, in.settings);
+  in.frames = o.frames > 0 ? o.frames : std::llround(o.duration_s * o.fps);
+  if (in.frames < 1 || in.frames > 10'000'000) throw std::invalid_argument("the video needs 1 to 1e7 frames");
+  in.time_per_frame = o.time_per_frame_tu > 0 ? o.time_per_frame_tu
+                      : o.speed > 0           ? o.speed / o.fps / units::time_unit_s
+                                              : in.scenario.run.duration_tu / static_cast<double>(in.frames);
+  if (!(in.time_per_frame > 0.0) || !std::isfinite(in.time_per_frame))
+    throw std::invalid_argument("bad time per frame");
+  const double span_tu = static_cast<double>(in.frames) * in.time_per_frame;
+  if (!(span_tu <= kLongestRenderTu))
+    throw std::invalid_argument("the frames span " + short_number(span_tu) +
+                                " tu of simulated time; at most 1e7 tu (the longest scenario duration)");
+  if (in.resuming)
+    require_same_inputs({"render", in.checkpoint_hash, o.scenario_path, ""},
+                        render_input_hash(o.scenario_path, in.setup), frames_checkpoint_path(o.resume));
+  return kExitOk;
+}
+
+// The outputs-exist rule of `render` (a resume continues its own outputs: the frames on disk;
+// --timeseries is written whole at the end). Returns an exit code when the render is not to start.
+std::optional<int> check_render_outputs(const RenderInputs& in) {
+  const RenderOptions& o = in.o;
+  if (o.force || in.resuming) return std::nullopt;
   const std::filesystem::path out(o.out);
-  // PNG output is checkpointed (every checkpoint_every_s of wall time and on SIGINT/SIGTERM).
-  const bool checkpointed = !is_video_path(out);
   std::error_code ignored;
-  if (!o.force && !resuming && checkpointed && std::filesystem::exists(frames_checkpoint_path(out), ignored)) {
+  if (!is_video_path(out) && std::filesystem::exists(frames_checkpoint_path(out), ignored)) {
     std::fprintf(
         stderr,
         "%s: holds an interrupted render (continue with: formflight render --resume %s, or start again with --force)\n",
         out.c_str(), out.c_str());
     return kExitBadInput;
   }
-  // A resume continues its own outputs (the frames on disk; --timeseries is written whole at the end).
-  if (!o.force && !resuming && std::filesystem::exists(out) &&
-      (is_video_path(out) || !std::filesystem::is_empty(out))) {
-    std::fprintf(stderr, "%s: output exists (use --force to overwrite)\n", out.c_str());
-    return kExitBadInput;
-  }
+  if (std::filesystem::exists(out) && (is_video_path(out) || !std::filesystem::is_empty(out)))
+    return kRenderCommand.outputs_exist(out);
   // The other outputs obey the same rule.
-  if (!o.force && !resuming && !o.frames_dir.empty() && std::filesystem::exists(o.frames_dir) &&
-      !std::filesystem::is_empty(o.frames_dir, ignored)) {
-    std::fprintf(stderr, "%s: output exists (use --force to overwrite)\n", o.frames_dir.c_str());
-    return kExitBadInput;
+  if (!o.frames_dir.empty() && std::filesystem::exists(o.frames_dir) &&
+      !std::filesystem::is_empty(o.frames_dir, ignored))
+    return kRenderCommand.outputs_exist(o.frames_dir);
+  if (!o.timeseries.empty() && std::filesystem::exists(o.timeseries)) return kRenderCommand.outputs_exist(o.timeseries);
+  return std::nullopt;
+}
+
+// The frame sinks: the MP4 or the PNG folder of --out, and the PNG folder of --frames-dir.
+struct RenderSinks {
+  std::vector<std::unique_ptr<FrameSink>> sinks;
+  const VideoWriter* video = nullptr;
+};
+
+RenderSinks make_sinks(const RenderInputs& in, long long resume_from) {
+  const RenderOptions& o = in.o;
+  const std::filesystem::path out(o.out);
+  const int w = in.settings.width_px, h = in.settings.height_px;
+  RenderSinks r;
+  if (is_video_path(out)) {
+    if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
+    auto writer = std::make_unique<VideoWriter>(out, w, h, FrameRate(o.fps), o.crf, o.preset, kEncoderThreads);
+    r.video = writer.get();
+    r.sinks.push_back(std::move(writer));
+  } else {
+    std::filesystem::create_directories(out);
+    r.sinks.push_back(std::make_unique<PngSequenceWriter>(out, w, h, "frame_%06d.png", resume_from));
   }
-  if (!o.force && !resuming && !o.timeseries.empty() && std::filesystem::exists(o.timeseries)) {
-    std::fprintf(stderr, "%s: output exists (use --force to overwrite)\n", o.timeseries.c_str());
-    return kExitBadInput;
+  if (!o.frames_dir.empty()) {
+    std::filesystem::create_directories(o.frames_dir);
+    r.sinks.push_back(std::make_unique<PngSequenceWriter>(o.frames_dir, w, h, "frame_%06d.png", resume_from));
+  }
+  return r;
+}
+
+// The overlay shows the run's state and parameters; `render` has no input, so it makes no changes,
+// but any it returned would go to the simulation at the first index not yet passed.
+std::unique_ptr<render::Overlay> make_overlay(const RenderInputs& in, render::GlContext& context) {
+  if (in.o.no_overlay) return nullptr;
+  const double time_scale = in.time_per_frame * units::time_unit_s * in.o.fps;  // simulated s per video s
+  auto overlay = std::make_unique<render::Overlay>(
+      context,
+      render::OverlaySettings{in.settings.width_px, in.settings.height_px, static_cast<double>(in.o.fps), time_scale},
+      render::default_render_assets());
+  for (const auto& w : overlay->warnings()) std::fprintf(stderr, "formflight render: %s\n", w.c_str());
+  return overlay;
+}
+
+// --timeseries: the diagnostics at the frame times, written whole at the end.
+class FrameTimeseries {
+ public:
+  FrameTimeseries(const std::string& path, std::size_t satellites) {
+    if (path.empty()) return;
+    file_ = std::make_unique<AtomicFile>(path);
+    rows_ = timeseries_header(satellites);
+  }
+  // The final snapshot of a failure may repeat an earlier time: never a row twice.
+  void add(const Snapshot& snapshot) {
+    if (!file_ || (last_tu_ && !(snapshot.t_tu > *last_tu_))) return;
+    append_timeseries_row(rows_, diagnose(FormationState{snapshot.t_tu, snapshot.r, snapshot.v}));
+    last_tu_ = snapshot.t_tu;
+  }
+  void commit() {
+    if (!file_) return;
+    file_->write(rows_);
+    file_->commit();
   }
 
+ private:
+  std::unique_ptr<AtomicFile> file_;
+  std::string rows_;
+  std::optional<double> last_tu_;
+};
+
+// Draws and writes every frame (checkpointed for PNG output); returns the exit code.
+int draw_frames(const RenderInputs& in, bool checkpointed) {
+  const RenderOptions& o = in.o;
+  const std::filesystem::path out(o.out);
+  std::uint64_t input_hash = 0;
+  RenderCheckpointState state{checkpoint_options(o, in.frames, in.time_per_frame), {}};
+  if (checkpointed) {
+    input_hash = render_input_hash(o.scenario_path, in.setup);
+    // At once, so that `--resume DIR` works from the start (a render with no frame on disk yet
+    // just starts again) and a stale checkpoint of a --force render is replaced.
+    if (!in.resuming) {
+      std::filesystem::create_directories(out);
+      write_render_checkpoint(out, state, input_hash);
+    }
+  }
+  const long long resume_from = in.resumed.frames.frames_done;
+  // Snapshots on a lattice fine enough for trails; every sub-th one is a frame.
+  const long long sub = trail_snapshots_per_frame(in.setup.initial, in.time_per_frame);
+  use_render_thread_defaults();
+  auto context = render::make_gl_context(render::parse_gl_backend(o.gl), in.settings.width_px, in.settings.height_px);
+  render::FrameRenderer renderer(*context, in.settings, render::default_render_assets());
+  for (const auto& w : renderer.warnings()) std::fprintf(stderr, "formflight render: %s\n", w.c_str());
+  std::unique_ptr<render::Overlay> overlay = make_overlay(in, *context);
+  RenderSinks sinks = make_sinks(in, resume_from);
+  // Checkpoints are taken on the frame-writing side, right after a frame is on disk.
+  FrameCheckpointer checkpointer(o.checkpoint_every_s, resume_from, [&](const FramesOnDisk& on_disk) {
+    state.frames = on_disk;
+    write_render_checkpoint(out, state, input_hash);
+  });
+  ResumingFrameSink output(std::make_unique<FrameSinks>(std::move(sinks.sinks)), resume_from,
+                           in.resumed.frames.image_hashes, [&](long long done, const std::vector<std::uint64_t>& h) {
+                             if (checkpointed) checkpointer.frame_written(done, h);
+                           });
+  FrameTimeseries timeseries(o.timeseries, in.setup.initial.size());
+  SnapshotProducer producer(in.setup, in.time_per_frame, sub, in.frames);
+  Progress progress("render " + in.scenario.path.filename().string(), static_cast<double>(in.frames), "frames",
+                    o.quiet);
+  PipelineOptions pipeline_options;
+  pipeline_options.snapshots_per_frame = sub;
+  pipeline_options.sequential = o.sequential;
+  pipeline_options.video = sinks.video;
+  RenderPipeline pipeline(producer, renderer, output, pipeline_options);
+  if (overlay) {
+    pipeline.set_overlay([&](const Snapshot& snapshot) {
+      overlay->push(snapshot);  // the strip chart takes the frames' snapshots
+      if (auto change = overlay->draw(renderer.framebuffer())) producer.submit_asap(std::move(*change));
+    });
+  }
+  pipeline.set_frame_done([&](const Snapshot& snapshot, long long drawn) {
+    timeseries.add(snapshot);
+    progress.update(static_cast<double>(drawn));
+  });
+  const long long written = pipeline.run();
+  timeseries.commit();
+  // Every output is complete: the checkpoint goes (a kill just before this resumes and rewrites
+  // only the time series).
+  if (checkpointed) remove_frames_checkpoint(out);
+  progress.finish(o.quiet ? "" : "wrote " + std::to_string(written) + " frames to " + out.string());
+  if (o.stats) std::printf("%s\n", format_stats(pipeline.stats()).c_str());
+  if (producer.status() != RunStatus::ok) {
+    const RunEnd end = producer.end();
+    std::fprintf(stderr, "the simulation stopped at t = %.9f tu: %s (the animation ends %s)\n", end.t_tu,
+                 describe(end).c_str(), end.located ? "at the event" : "at the last good state");
+    return kExitPhysicalEvent;
+  }
+  return kExitOk;
+}
+
+int render_animation(const RenderOptions& given) {
+  ignore_file_size_signal();  // a file-size limit is reported like a full disk (docs/RELIABILITY.md)
+  RenderInputs in;
+  in.o = given;
+  in.resuming = !given.resume.empty();
+  if (const int code = kRenderCommand.read_inputs<ScenarioError>([&] { return read_render_options(in); })) return code;
+  if (const int code = kRenderCommand.read_inputs<ScenarioError>([&] { return read_render_scenario(in); })) return code;
+  if (const auto code = check_render_outputs(in)) return *code;
+  const std::filesystem::path out(in.o.out);
+  // PNG output is checkpointed (every checkpoint_every_s of wall time and on SIGINT/SIGTERM).
+  const bool checkpointed = !is_video_path(out);
   std::optional<InterruptGuard> interrupts;
   if (checkpointed) interrupts.emplace();
   try {
-    std::uint64_t input_hash = 0;
-    RenderCheckpointState state{checkpoint_options(o, frames, time_per_frame), {}};
-    if (checkpointed) {
-      input_hash = render_input_hash(o.scenario_path, setup);
-      // At once, so that `--resume DIR` works from the start (a render with no frame on disk yet
-      // just starts again) and a stale checkpoint of a --force render is replaced.
-      if (!resuming) {
-        std::filesystem::create_directories(out);
-        write_render_checkpoint(out, state, input_hash);
-      }
-    }
-    const long long resume_from = resumed.frames.frames_done;
-    // Snapshots on a lattice fine enough for trails; every sub-th one is a frame.
-    const long long sub = trail_snapshots_per_frame(setup.initial, time_per_frame);
-    use_render_thread_defaults();
-    auto context = render::make_gl_context(render::parse_gl_backend(o.gl), settings.width_px, settings.height_px);
-    render::FrameRenderer renderer(*context, settings, render::default_render_assets());
-    for (const auto& w : renderer.warnings()) std::fprintf(stderr, "formflight render: %s\n", w.c_str());
-    // The overlay shows the run's state and parameters; `render` has no input, so it makes no
-    // changes, but any it returned would go to the simulation at the first index not yet passed.
-    std::unique_ptr<render::Overlay> overlay;
-    if (!o.no_overlay) {
-      const double time_scale = time_per_frame * units::time_unit_s * o.fps;  // simulated s per video s
-      overlay = std::make_unique<render::Overlay>(
-          *context,
-          render::OverlaySettings{settings.width_px, settings.height_px, static_cast<double>(o.fps), time_scale},
-          render::default_render_assets());
-      for (const auto& w : overlay->warnings()) std::fprintf(stderr, "formflight render: %s\n", w.c_str());
-    }
-
-    std::vector<std::unique_ptr<FrameSink>> sinks;
-    const VideoWriter* video = nullptr;
-    if (is_video_path(out)) {
-      if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
-      auto writer = std::make_unique<VideoWriter>(out, settings.width_px, settings.height_px, FrameRate(o.fps), o.crf,
-                                                  o.preset, kEncoderThreads);
-      video = writer.get();
-      sinks.push_back(std::move(writer));
-    } else {
-      std::filesystem::create_directories(out);
-      sinks.push_back(std::make_unique<PngSequenceWriter>(out, settings.width_px, settings.height_px, "frame_%06d.png",
-                                                          resume_from));
-    }
-    if (!o.frames_dir.empty()) {
-      std::filesystem::create_directories(o.frames_dir);
-      sinks.push_back(std::make_unique<PngSequenceWriter>(o.frames_dir, settings.width_px, settings.height_px,
-                                                          "frame_%06d.png", resume_from));
-    }
-    // Checkpoints are taken on the frame-writing side, right after a frame is on disk.
-    FrameCheckpointer checkpointer(o.checkpoint_every_s, resume_from, [&](const FramesOnDisk& on_disk) {
-      state.frames = on_disk;
-      write_render_checkpoint(out, state, input_hash);
-    });
-    ResumingFrameSink output(std::make_unique<FrameSinks>(std::move(sinks)), resume_from, resumed.frames.image_hashes,
-                             [&](long long done, const std::vector<std::uint64_t>& hashes) {
-                               if (checkpointed) checkpointer.frame_written(done, hashes);
-                             });
-    std::unique_ptr<AtomicFile> timeseries;
-    std::string rows;
-    std::optional<double> last_row_tu;
-    if (!o.timeseries.empty()) {
-      timeseries = std::make_unique<AtomicFile>(o.timeseries);
-      rows = timeseries_header(setup.initial.size());
-    }
-
-    SnapshotProducer producer(setup, time_per_frame, sub, frames);
-    Progress progress("render " + scenario.path.filename().string(), static_cast<double>(frames), "frames", o.quiet);
-    PipelineOptions pipeline_options;
-    pipeline_options.snapshots_per_frame = sub;
-    pipeline_options.sequential = o.sequential;
-    pipeline_options.video = video;
-    RenderPipeline pipeline(producer, renderer, output, pipeline_options);
-    if (overlay) {
-      pipeline.set_overlay([&](const Snapshot& snapshot) {
-        overlay->push(snapshot);  // the strip chart takes the frames' snapshots
-        if (auto change = overlay->draw(renderer.framebuffer())) producer.submit_asap(std::move(*change));
-      });
-    }
-    pipeline.set_frame_done([&](const Snapshot& snapshot, long long drawn) {
-      // The final snapshot of a failure may repeat an earlier time: never a row twice.
-      if (timeseries && (!last_row_tu || snapshot.t_tu > *last_row_tu)) {
-        const FormationState state{snapshot.t_tu, snapshot.r, snapshot.v};
-        append_timeseries_row(rows, diagnose(state));
-        last_row_tu = snapshot.t_tu;
-      }
-      progress.update(static_cast<double>(drawn));
-    });
-    const long long written = pipeline.run();
-    if (timeseries) {
-      timeseries->write(rows);
-      timeseries->commit();
-    }
-    // Every output is complete: the checkpoint goes (a kill just before this resumes and rewrites
-    // only the time series).
-    if (checkpointed) remove_frames_checkpoint(out);
-    progress.finish(o.quiet ? "" : "wrote " + std::to_string(written) + " frames to " + out.string());
-    if (o.stats) std::printf("%s\n", format_stats(pipeline.stats()).c_str());
-    if (producer.status() != RunStatus::ok) {
-      const RunEnd end = producer.end();
-      std::fprintf(stderr, "the simulation stopped at t = %.9f tu: %s (the animation ends %s)\n", end.t_tu,
-                   describe(end).c_str(), end.located ? "at the event" : "at the last good state");
-      return kExitPhysicalEvent;
-    }
-    return kExitOk;
+    return draw_frames(in, checkpointed);
   } catch (const FramesInterrupted& e) {
-    std::fprintf(stderr, "%s\n", interrupted_line("render", e, out).c_str());
-    return 128 + e.signal;
+    return kRenderCommand.interrupted(e.signal, frames_interrupted_state(e), out);
   } catch (const FramesDiverged& e) {
-    std::fprintf(stderr,
-                 "formflight render: %s: render diverged (another build or machine?); start again with --force\n",
-                 e.what());
-    return kExitFailure;
+    return kRenderCommand.failure(std::string(e.what()) +
+                                  ": render diverged (another build or machine?); start again with --force");
   } catch (const IoError& e) {
-    std::fprintf(stderr, "%s\n",
-                 failure_line("render", e.what(), checkpointed ? out : std::filesystem::path()).c_str());
-    return kExitFailure;
+    return kRenderCommand.io_failure(e.what(), checkpointed && frames_checkpoint_kept(out), out);
   } catch (const std::invalid_argument& e) {
     // An option the GL context or the encoder refuses (size above the GL limit, crf, preset).
-    std::fprintf(stderr, "formflight render: %s\n", e.what());
-    return kExitBadInput;
+    return kRenderCommand.bad_input(e.what());
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "formflight render: %s\n", e.what());
-    return kExitFailure;
+    return kRenderCommand.failure(e.what());
   }
 }
 

@@ -6,8 +6,11 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/long_command.hpp"
 #include "app/frames/frame_sink.hpp"
 #include "app/frames/frame_size.hpp"
 #include "app/io/atomic_file.hpp"
@@ -17,6 +20,7 @@
 #include "app/replay/replay_parser.hpp"
 #include "app/replay/replay_runner.hpp"
 #include "app/replay/replay_timeline.hpp"
+#include "app/scenario/scenario.hpp"
 #include "app/scenario/scenario_setup.hpp"
 
 namespace ff {
@@ -33,65 +37,50 @@ struct ReplayCommandOptions {
   double checkpoint_every_s = 10;  // wall seconds between checkpoints (PNG output); 0: only on SIGINT/SIGTERM
 };
 
-int replay(const ReplayCommandOptions& given) {
-  ReplayCommandOptions o = given;
-  ReplayTimeline timeline;
-  ReplayCheckpointState resumed;
-  std::uint64_t checkpoint_hash = 0;
-  const bool resuming = !o.resume.empty();
-  try {
-    if (resuming) {
-      if (!o.out.empty() && o.out != o.resume) throw std::invalid_argument("--out and --resume name different folders");
-      resumed = read_replay_checkpoint(o.resume, checkpoint_hash);
-      if (!o.file.empty() && o.file != resumed.options.file)
-        throw std::invalid_argument("the checkpoint in " + o.resume + " is of " + resumed.options.file + ", not " +
-                                    o.file);
-      // The output is the checkpoint's: the options that shape it come from there.
-      o.out = o.resume;
-      o.file = resumed.options.file;
-      o.size = resumed.options.size;
-      o.frames = resumed.options.frames;
-      o.frames_dir = resumed.options.frames_dir;
-      o.record = resumed.options.record;
-      o.run.gl = resumed.options.gl;
-    } else {
-      if (o.file.empty()) throw std::invalid_argument("a replay file is required (or --resume DIR)");
-      if (o.out.empty()) throw std::invalid_argument("--out DIR|FILE.mp4 is required (or --resume DIR)");
-      check_output_path(o.out, "--out");
-    }
-    if (!(o.checkpoint_every_s >= 0.0)) throw std::invalid_argument("--checkpoint-every must be >= 0 seconds");
-  } catch (const CheckpointError& e) {
-    std::fprintf(stderr, "formflight replay: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "formflight replay: %s\n", e.what());
-    return kExitBadInput;
+const LongCommand kReplayCommand("replay");
+
+// The command line, or the checkpoint of --resume, whose options shape the output.
+int read_replay_options(ReplayCommandOptions& o, ReplayCheckpointState& resumed, std::uint64_t& checkpoint_hash) {
+  if (!o.resume.empty()) {
+    o.out = kReplayCommand.output_folder(o.out, o.resume, "");
+    resumed = read_replay_checkpoint(o.resume, checkpoint_hash);
+    if (!o.file.empty() && o.file != resumed.options.file)
+      throw std::invalid_argument("the checkpoint in " + o.resume + " is of " + resumed.options.file + ", not " +
+                                  o.file);
+    o.file = resumed.options.file;
+    o.size = resumed.options.size;
+    o.frames = resumed.options.frames;
+    o.frames_dir = resumed.options.frames_dir;
+    o.record = resumed.options.record;
+    o.run.gl = resumed.options.gl;
+  } else {
+    if (o.file.empty()) throw std::invalid_argument("a replay file is required (or --resume DIR)");
+    if (o.out.empty()) throw std::invalid_argument("--out DIR|FILE.mp4 is required (or --resume DIR)");
+    check_output_path(o.out, "--out");
   }
-  ReplayRunOptions run = o.run;
-  run.out = o.out;
-  run.frames_dir = o.frames_dir;
-  run.record = o.record;
-  try {
-    std::optional<std::pair<int, int>> size;
-    if (!o.size.empty()) size = parse_frame_size(o.size);
-    timeline = resolve_replay(parse_replay_file(o.file), asset_directory(), size,
-                              o.frames > 0 ? std::optional<long long>(o.frames) : std::nullopt);
-    if (resuming)
-      require_same_inputs({"replay", checkpoint_hash, o.file, ""}, replay_input_hash(timeline),
-                          frames_checkpoint_path(o.resume));
-    else check_replay_outputs(timeline, run);
-  } catch (const SourceError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return kExitBadInput;
-  } catch (const CheckpointError& e) {
-    std::fprintf(stderr, "formflight replay: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "formflight replay: %s\n", e.what());
-    return kExitBadInput;
-  }
-  // PNG output is checkpointed (every checkpoint_every_s of wall time and on SIGINT/SIGTERM); an
-  // MP4 cannot be appended to, so MP4 output is not (docs/REPLAY.md).
+  if (!(o.checkpoint_every_s >= 0.0)) throw std::invalid_argument("--checkpoint-every must be >= 0 seconds");
+  return kExitOk;
+}
+
+// The replay file, resolved against its scenario and the options; a resume checks its inputs, a
+// new replay its outputs.
+int read_replay_timeline(const ReplayCommandOptions& o, const ReplayRunOptions& run, std::uint64_t checkpoint_hash,
+                         ReplayTimeline& timeline) {
+  std::optional<std::pair<int, int>> size;
+  if (!o.size.empty()) size = parse_frame_size(o.size);
+  timeline = resolve_replay(parse_replay_file(o.file), asset_directory(), size,
+                            o.frames > 0 ? std::optional<long long>(o.frames) : std::nullopt);
+  if (!o.resume.empty())
+    require_same_inputs({"replay", checkpoint_hash, o.file, ""}, replay_input_hash(timeline),
+                        frames_checkpoint_path(o.resume));
+  else check_replay_outputs(timeline, run);
+  return kExitOk;
+}
+
+// Plays the replay into its outputs; PNG output is checkpointed (every checkpoint_every_s of wall
+// time and on SIGINT/SIGTERM; an MP4 cannot be appended to, docs/REPLAY.md).
+int play(const ReplayCommandOptions& o, const ReplayTimeline& timeline, ReplayRunOptions run,
+         const ReplayCheckpointState& resumed) {
   const bool checkpointed = !is_video_path(o.out);
   std::optional<InterruptGuard> interrupts;
   std::uint64_t input_hash = 0;
@@ -111,7 +100,7 @@ int replay(const ReplayCommandOptions& given) {
   }
   try {
     if (checkpointed) input_hash = replay_input_hash(timeline);
-    if (checkpointed && !resuming) {
+    if (checkpointed && o.resume.empty()) {
       // At once, so that `--resume DIR` works from the start (a replay with no frame on disk yet
       // just starts again) and a stale checkpoint of a --force run is replaced.
       std::filesystem::create_directories(o.out);
@@ -129,15 +118,31 @@ int replay(const ReplayCommandOptions& given) {
     }
     return kExitOk;
   } catch (const FramesInterrupted& e) {
-    std::fprintf(stderr, "%s\n", interrupted_line("replay", e, o.out).c_str());
-    return 128 + e.signal;
+    return kReplayCommand.interrupted(e.signal, frames_interrupted_state(e), o.out);
   } catch (const ReplayError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s\n", failure_line("replay", e.what(), checkpointed ? o.out : std::string()).c_str());
-    return kExitFailure;
+    return kReplayCommand.io_failure(e.what(), checkpointed && frames_checkpoint_kept(o.out), o.out);
   }
+}
+
+int replay(const ReplayCommandOptions& given) {
+  ReplayCommandOptions o = given;
+  ReplayCheckpointState resumed;
+  std::uint64_t checkpoint_hash = 0;
+  if (const int code =
+          kReplayCommand.read_inputs<ScenarioError>([&] { return read_replay_options(o, resumed, checkpoint_hash); }))
+    return code;
+  ReplayRunOptions run = o.run;
+  run.out = o.out;
+  run.frames_dir = o.frames_dir;
+  run.record = o.record;
+  ReplayTimeline timeline;
+  if (const int code = kReplayCommand.read_inputs<SourceError>(
+          [&] { return read_replay_timeline(o, run, checkpoint_hash, timeline); }))
+    return code;
+  return play(o, timeline, run, resumed);
 }
 
 }  // namespace

@@ -10,8 +10,10 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <variant>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/long_command.hpp"
 #include "app/cli/trajectory_options.hpp"
 #include "app/io/atomic_file.hpp"
 #include "app/io/checkpoint.hpp"
@@ -96,241 +98,300 @@ RunProgress load_run_payload(const std::string& payload, Simulation& sim, RunSta
   return p;
 }
 
-int bad_input(const std::string& message) {
-  std::fprintf(stderr, "formflight run: %s\n", message.c_str());
-  return kExitBadInput;
-}
+const LongCommand kRunCommand("run");
 
-int run(const RunOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  const bool resuming = !options.resume_dir.empty();
-  if (resuming && !options.out_dir.empty() && options.out_dir != options.resume_dir)
-    return bad_input("--out and --resume name different folders");
-  if (!resuming && options.out_dir.empty()) return bad_input("--out DIR (or --resume DIR) is required");
-  if (resuming && options.trajectory.any()) {
-    return bad_input(
-        "--oem, --czml and --keep-trajectory need the whole run in memory; they cannot be combined "
-        "with --resume");
-  }
-  try {
-    check_trajectory_outputs(options.trajectory);
-  } catch (const std::invalid_argument& e) {
-    return bad_input(e.what());
-  }
-  const std::filesystem::path out_dir(resuming ? options.resume_dir : options.out_dir);
-  const auto csv_path = out_dir / "timeseries.csv";
-  const auto summary_path = out_dir / "summary.json";
-  const auto checkpoint_path = out_dir / kCheckpointName;
-
+// What a run starts from: its folder, the scenario (and the checkpoint of --resume).
+struct RunInputs {
+  std::chrono::steady_clock::time_point wall_start = std::chrono::steady_clock::now();  // the run's wall clock
+  bool resuming = false;
+  std::filesystem::path out_dir, csv_path, summary_path, checkpoint_path;
+  std::string scenario_path;
   std::optional<Checkpoint> checkpoint;
-  std::string scenario_path = options.scenario_path;
-  if (resuming) {
-    try {
-      checkpoint = read_checkpoint(checkpoint_path, "run");
-    } catch (const CheckpointError& e) {
-      return bad_input(e.what());
-    }
-    if (scenario_path.empty()) scenario_path = checkpoint->input_path.string();
-  } else if (scenario_path.empty()) {
-    return bad_input("a scenario file is required");
-  }
-
   Scenario scenario;
   SimulationSetup setup;
   std::uint64_t input_hash = 0;
-  try {
-    scenario = load_scenario(scenario_path, asset_directory());
-    setup = simulation_setup(scenario);
-    std::vector<std::filesystem::path> inputs{scenario_path};
-    if (!setup.gravity.field_path.empty()) inputs.push_back(setup.gravity.field_path);
-    input_hash = checkpoint_input_hash(inputs);
-    if (checkpoint) require_same_inputs(*checkpoint, input_hash, checkpoint_path);
-  } catch (const ScenarioError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", scenario_path.c_str(), e.what());
-    return kExitBadInput;
-  }
+};
 
-  if (options.check) {
-    if (resuming) return bad_input("--check does not resume");
-    scenario.path = scenario_path;
-    return run_check(scenario, out_dir, options.quiet, options.force);
+// Checks the options, reads the checkpoint of --resume and the scenario. Returns an exit code
+// when the run cannot start, nothing when it can.
+std::optional<int> read_run_inputs(const RunOptions& options, RunInputs& in) {
+  in.resuming = !options.resume_dir.empty();
+  try {
+    in.out_dir =
+        kRunCommand.output_folder(options.out_dir, options.resume_dir, "--out DIR (or --resume DIR) is required");
+    if (in.resuming && options.trajectory.any()) {
+      throw std::invalid_argument(
+          "--oem, --czml and --keep-trajectory need the whole run in memory; they cannot be combined with --resume");
+    }
+    check_trajectory_outputs(options.trajectory);
+  } catch (const std::invalid_argument& e) {
+    return kRunCommand.bad_input(e.what());
   }
-  if (!resuming && !options.force &&
-      (std::filesystem::exists(csv_path) || std::filesystem::exists(summary_path) ||
-       std::filesystem::exists(checkpoint_path))) {
-    std::fprintf(stderr,
-                 "%s: output exists (use --force to overwrite, or --resume %s to continue a checkpointed run)\n",
-                 out_dir.c_str(), out_dir.c_str());
-    return kExitBadInput;
+  in.csv_path = in.out_dir / "timeseries.csv";
+  in.summary_path = in.out_dir / "summary.json";
+  in.checkpoint_path = in.out_dir / kCheckpointName;
+  in.scenario_path = options.scenario_path;
+  if (in.resuming) {
+    try {
+      in.checkpoint = read_checkpoint(in.checkpoint_path, "run");
+    } catch (const CheckpointError& e) {
+      return kRunCommand.bad_input(e.what());
+    }
+    if (in.scenario_path.empty()) in.scenario_path = in.checkpoint->input_path.string();
+  } else if (in.scenario_path.empty()) {
+    return kRunCommand.bad_input("a scenario file is required");
   }
-  if (resuming && !std::filesystem::exists(ResumableFile::partial_path(csv_path))) {
+  const int read = kRunCommand.read_inputs<ScenarioError>(
+      [&] {
+        in.scenario = load_scenario(in.scenario_path, asset_directory());
+        in.setup = simulation_setup(in.scenario);
+        std::vector<std::filesystem::path> inputs{in.scenario_path};
+        if (!in.setup.gravity.field_path.empty()) inputs.push_back(in.setup.gravity.field_path);
+        in.input_hash = checkpoint_input_hash(inputs);
+        if (in.checkpoint) require_same_inputs(*in.checkpoint, in.input_hash, in.checkpoint_path);
+        return kExitOk;
+      },
+      in.scenario_path);
+  if (read != kExitOk) return read;
+  return std::nullopt;
+}
+
+// The outputs-exist rule of `run`, and a resume of a run that had already finished. Returns an
+// exit code when the run is not to start.
+std::optional<int> check_run_outputs(const RunOptions& options, const RunInputs& in) {
+  if (!in.resuming && !options.force &&
+      (std::filesystem::exists(in.csv_path) || std::filesystem::exists(in.summary_path) ||
+       std::filesystem::exists(in.checkpoint_path))) {
+    return kRunCommand.outputs_exist(
+        in.out_dir, "use --force to overwrite, or --resume " + in.out_dir.string() + " to continue a checkpointed run");
+  }
+  if (in.resuming && !std::filesystem::exists(ResumableFile::partial_path(in.csv_path))) {
     // Killed after its last rename, before it removed the checkpoint: the run is complete.
-    if (std::filesystem::exists(csv_path) && std::filesystem::exists(summary_path)) {
+    if (std::filesystem::exists(in.csv_path) && std::filesystem::exists(in.summary_path)) {
       std::error_code ignored;
-      std::filesystem::remove(checkpoint_path, ignored);
-      if (!options.quiet) std::fprintf(stderr, "formflight run: %s is already complete\n", out_dir.c_str());
+      std::filesystem::remove(in.checkpoint_path, ignored);
+      if (!options.quiet) std::fprintf(stderr, "formflight run: %s is already complete\n", in.out_dir.c_str());
       return kExitOk;
     }
-    return bad_input(ResumableFile::partial_path(csv_path).string() + " is missing: cannot resume");
+    return kRunCommand.bad_input(ResumableFile::partial_path(in.csv_path).string() + " is missing: cannot resume");
+  }
+  return std::nullopt;
+}
+
+// The outputs of a run in progress: timeseries.csv.partial with the rows not yet handed to it,
+// the statistics, the kept trajectory, and the checkpoints.
+class RunOutputs {
+ public:
+  RunOutputs(const RunOptions& options, const RunInputs& in, Simulation& sim)
+      : options_(options),
+        in_(in),
+        sim_(sim),
+        n_(in.setup.initial.size()),
+        stats_(n_, units::two_pi * std::pow(diagnose(in.setup.initial).satellites[0].a, 1.5), in.setup.thrust) {
+    progress_.scenario_label = in.scenario_path;
   }
 
-  std::unique_ptr<Simulation> sim;
-  try {
-    sim = std::make_unique<Simulation>(setup);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", scenario_path.c_str(), e.what());
-    return kExitBadInput;
+  // Opens the CSV: resumed from the checkpoint, or new. Throws StateFormatError for a bad payload.
+  void open() {
+    if (in_.checkpoint) {
+      progress_ = load_run_payload(in_.checkpoint->payload, sim_, stats_);
+      csv_.emplace(ResumableFile::open_resumed(in_.csv_path, progress_.csv_bytes));
+    } else {
+      if (options_.force) {
+        std::error_code ec;
+        std::filesystem::remove(in_.checkpoint_path, ec);
+        sync_directory(in_.out_dir);
+      }
+      csv_.emplace(ResumableFile::create(in_.csv_path));
+      block_ = timeseries_header(n_);
+    }
+    if (options_.trajectory.any()) {
+      trajectory_.emplace();
+      trajectory_->epoch = in_.setup.gravity.epoch;
+      const auto expected =
+          static_cast<std::size_t>(std::min(in_.scenario.run.duration_tu / in_.scenario.run.sample_tu + 2.0, 1e8));
+      trajectory_->t_tu.reserve(expected);
+      trajectory_->r.reserve(expected * n_);
+      trajectory_->v.reserve(expected * n_);
+    }
+    wall_before_ = progress_.wall_s;
+    last_checkpoint_ = std::chrono::steady_clock::now();
   }
 
+  long long next_sample() const { return progress_.next_sample; }
+  const std::string& scenario_label() const { return progress_.scenario_label; }
+  const RunStatistics& stats() const { return stats_; }
+  bool checkpoint_on_disk() const { return checkpoint_on_disk_; }
+  double wall_s() const {
+    return wall_before_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - in_.wall_start).count();
+  }
+
+  // Adds the simulation's state as a row, unless it is not after the last one (an event's state is
+  // at its own time, before the sample; a failure's last good state may be a sample already
+  // written: never a row twice, never one out of order). Throws std::domain_error when a satellite
+  // is not on an elliptic orbit.
+  void add_sample() {
+    if (stats_.samples() != 0 && !(sim_.state().t_tu > stats_.last_time_tu())) return;
+    const SampleDiagnostics d = diagnose(sim_.state());
+    append_timeseries_row(block_, d);
+    stats_.add(d);
+    if (trajectory_) trajectory_->add(sim_.state());
+    if (block_.size() >= kCsvBlockBytes) flush();
+  }
+
+  bool checkpoint_due() const {
+    return options_.checkpoint_every_s > 0.0 &&
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint_).count() >=
+               options_.checkpoint_every_s;
+  }
+
+  void save_checkpoint(long long next_sample) {
+    flush();
+    progress_.next_sample = next_sample;
+    progress_.csv_bytes = csv_->sync();  // the rows are durable before the checkpoint counts them
+    progress_.wall_s = wall_s();
+    write_checkpoint(in_.checkpoint_path,
+                     Checkpoint{"run", in_.input_hash, std::filesystem::absolute(in_.scenario_path),
+                                run_payload(progress_, sim_, stats_)});
+    checkpoint_on_disk_ = true;
+    last_checkpoint_ = std::chrono::steady_clock::now();
+  }
+
+  // The rows are durable, then the trajectory files and the summary, then the CSV under its final
+  // name, and only then the checkpoint goes (a kill in between resumes and writes the same files
+  // again). Throws std::invalid_argument for the trajectory files' SOURCE_DATE_EPOCH.
+  void finish(const Scenario& scenario, const RunEnd& end) {
+    flush();
+    csv_->sync();
+    if (trajectory_) {
+      write_trajectory_files(
+          *trajectory_, options_.trajectory,
+          trajectory_comments(scenario.title, sim_.forces().description(), thrust_law(in_.setup.thrust)),
+          scenario.title, in_.out_dir);
+    }
+    write_file_atomically(in_.summary_path, summary_json(scenario, sim_, end, pair_summaries(stats_, in_.setup),
+                                                         wall_s(), stats_.samples(), stats_.last_time_tu()));
+    csv_->commit();
+    std::error_code ec;
+    std::filesystem::remove(in_.checkpoint_path, ec);
+  }
+
+ private:
+  void flush() {
+    csv_->write(block_);
+    block_.clear();
+  }
+
+  const RunOptions& options_;
+  const RunInputs& in_;
+  Simulation& sim_;
+  std::size_t n_;
+  RunStatistics stats_;
+  RunProgress progress_;
+  std::string block_;
+  std::optional<ResumableFile> csv_;
+  std::optional<Trajectory> trajectory_;
+  std::chrono::steady_clock::time_point last_checkpoint_;
+  double wall_before_ = 0.0;
+  bool checkpoint_on_disk_ = false;
+};
+
+// Integrates sample by sample (sample k at exactly k * sample_tu, the last at the duration) into
+// the outputs. Returns the run's status, or the exit code 128 + signal of an interruption.
+std::variant<std::string, int> integrate(const RunInputs& in, const Scenario& scenario, Simulation& sim,
+                                         RunOutputs& outputs, Progress& progress) {
+  const double duration = scenario.run.duration_tu;
+  std::string status = "ok";
+  for (long long k = outputs.next_sample();; ++k) {
+    const double t = std::min(static_cast<double>(k) * scenario.run.sample_tu, duration);
+    const RunStatus sim_status = sim.advance_to(t);
+    if (sim_status != RunStatus::ok) status = to_string(sim_status);
+    try {
+      outputs.add_sample();
+    } catch (const std::domain_error&) {
+      return std::string("hyperbolic");  // a satellite left its elliptic orbit: elements are undefined
+    }
+    progress.update(sim.state().t_tu);
+    if (status != "ok" || t >= duration) return status;
+    const int signal = InterruptGuard::interrupt_signal();
+    if (signal != 0 || outputs.checkpoint_due()) outputs.save_checkpoint(k + 1);
+    if (signal != 0) {
+      progress.finish("");
+      char state[96];
+      std::snprintf(state, sizeof state, " at t = %.6f tu; checkpoint written", sim.state().t_tu);
+      return kRunCommand.interrupted(signal, state, in.out_dir);
+    }
+  }
+}
+
+// Integrates and writes the outputs; the exception ladder of a long command.
+int run_and_write(const RunOptions& options, const RunInputs& in, Scenario& scenario, Simulation& sim) {
   InterruptGuard interrupts;
-  bool checkpoint_on_disk = resuming;
+  std::optional<RunOutputs> outputs;
+  const auto remove_partial = [&] {
+    std::error_code ignored;
+    std::filesystem::remove(ResumableFile::partial_path(in.csv_path), ignored);
+  };
   try {
     std::error_code ec;
-    std::filesystem::create_directories(out_dir, ec);
-    if (ec) throw IoError("cannot create " + out_dir.string() + ": " + ec.message());
-    remove_stale_temporaries(out_dir);
-    const std::size_t n = setup.initial.size();
-    const double window_tu = units::two_pi * std::pow(diagnose(setup.initial).satellites[0].a, 1.5);
-    RunStatistics stats(n, window_tu, setup.thrust);
-    RunProgress progress_state;
-    progress_state.scenario_label = scenario_path;
-    std::string block;
-    std::optional<ResumableFile> csv;
-    if (checkpoint) {
-      try {
-        progress_state = load_run_payload(checkpoint->payload, *sim, stats);
-      } catch (const StateFormatError& e) {
-        return bad_input(checkpoint_path.string() + ": " + e.what());
-      }
-      csv.emplace(ResumableFile::open_resumed(csv_path, progress_state.csv_bytes));
-    } else {
-      if (options.force) {
-        std::filesystem::remove(checkpoint_path, ec);
-        sync_directory(out_dir);
-      }
-      csv.emplace(ResumableFile::create(csv_path));
-      block = timeseries_header(n);
+    std::filesystem::create_directories(in.out_dir, ec);
+    if (ec) throw IoError("cannot create " + in.out_dir.string() + ": " + ec.message());
+    remove_stale_temporaries(in.out_dir);
+    outputs.emplace(options, in, sim);
+    try {
+      outputs->open();
+    } catch (const StateFormatError& e) {
+      return kRunCommand.bad_input(in.checkpoint_path.string() + ": " + e.what());
     }
     // The summary names the scenario as the user first wrote it, whatever path the resume used.
-    scenario.path = progress_state.scenario_label;
-    const double wall_before = progress_state.wall_s;
-    const auto wall_now = [&] {
-      return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    };
-    auto last_checkpoint = std::chrono::steady_clock::now();
-    const auto save_checkpoint = [&](long long next_sample) {
-      csv->write(block);
-      block.clear();
-      progress_state.next_sample = next_sample;
-      progress_state.csv_bytes = csv->sync();  // the rows are durable before the checkpoint counts them
-      progress_state.wall_s = wall_now();
-      write_checkpoint(checkpoint_path, Checkpoint{"run", input_hash, std::filesystem::absolute(scenario_path),
-                                                   run_payload(progress_state, *sim, stats)});
-      checkpoint_on_disk = true;
-      last_checkpoint = std::chrono::steady_clock::now();
-    };
-
-    const double duration = scenario.run.duration_tu;
-    const double sample = scenario.run.sample_tu;
-    // Sample k is at exactly k * sample (no accumulated sum); the last one at the duration.
-    Progress progress("run " + scenario.path.filename().string(), duration, "tu", options.quiet);
-    std::string status = "ok";
-    std::optional<Trajectory> trajectory;
-    if (options.trajectory.any()) {
-      trajectory.emplace();
-      trajectory->epoch = setup.gravity.epoch;
-      const auto expected = static_cast<std::size_t>(std::min(duration / sample + 2.0, 1e8));
-      trajectory->t_tu.reserve(expected);
-      trajectory->r.reserve(expected * n);
-      trajectory->v.reserve(expected * n);
+    scenario.path = outputs->scenario_label();
+    Progress progress("run " + scenario.path.filename().string(), scenario.run.duration_tu, "tu", options.quiet);
+    const auto result = integrate(in, scenario, sim, *outputs, progress);
+    if (const int* code = std::get_if<int>(&result)) return *code;
+    const std::string& status = std::get<std::string>(result);
+    const RunEnd end = run_end(sim, status);
+    try {
+      outputs->finish(scenario, end);
+    } catch (const std::invalid_argument& e) {
+      return kRunCommand.bad_input(e.what());
     }
-    for (long long k = progress_state.next_sample;; ++k) {
-      const double t = std::min(static_cast<double>(k) * sample, duration);
-      const RunStatus sim_status = sim->advance_to(t);
-      if (sim_status != RunStatus::ok) status = to_string(sim_status);
-      // An event's state is at its own time, before t; a failure's last good state may be a
-      // sample already written: never a row twice, never one out of order.
-      if (stats.samples() == 0 || sim->state().t_tu > stats.last_time_tu()) {
-        SampleDiagnostics d;
-        try {
-          d = diagnose(sim->state());
-        } catch (const std::domain_error&) {
-          status = "hyperbolic";  // a satellite left its elliptic orbit: elements are undefined
-          break;
-        }
-        append_timeseries_row(block, d);
-        stats.add(d);
-        if (trajectory) trajectory->add(sim->state());
-      }
-      if (block.size() >= kCsvBlockBytes) {
-        csv->write(block);
-        block.clear();
-      }
-      progress.update(sim->state().t_tu);
-      if (status != "ok" || t >= duration) break;
-      const int signal = InterruptGuard::interrupt_signal();
-      const bool due = options.checkpoint_every_s > 0.0 &&
-                       std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() >=
-                           options.checkpoint_every_s;
-      if (signal != 0 || due) save_checkpoint(k + 1);
-      if (signal != 0) {
-        progress.finish("");
-        std::fprintf(stderr,
-                     "formflight run: interrupted at t = %.6f tu; checkpoint written; continue with: formflight run "
-                     "--resume %s\n",
-                     sim->state().t_tu, out_dir.c_str());
-        return 128 + signal;
-      }
-    }
-    // Finish: the rows are durable, then the summary, then the CSV under its final name, and only
-    // then the checkpoint goes (a kill in between resumes and writes the same files again).
-    csv->write(block);
-    csv->sync();
-    if (trajectory) {
-      try {
-        write_trajectory_files(
-            *trajectory, options.trajectory,
-            trajectory_comments(scenario.title, sim->forces().description(), thrust_law(setup.thrust)), scenario.title,
-            out_dir);
-      } catch (const std::invalid_argument& e) {
-        return bad_input(e.what());
-      }
-    }
-    const RunEnd end = run_end(*sim, status);
-    write_file_atomically(summary_path, summary_json(scenario, *sim, end, pair_summaries(stats, setup), wall_now(),
-                                                     stats.samples(), stats.last_time_tu()));
-    csv->commit();
-    std::filesystem::remove(checkpoint_path, ec);
     if (status != "ok") {
       progress.stop(end.t_tu, "");
       std::fprintf(stderr, "run stopped at t = %.9f tu: %s (%s)\n", end.t_tu, describe(end).c_str(),
                    end.located ? "outputs end with the state at the event" : "outputs hold the last good state");
       return kExitPhysicalEvent;
     }
-    progress.finish(options.quiet ? "" : "wrote " + csv_path.string() + " and " + summary_path.string());
+    progress.finish(options.quiet ? "" : "wrote " + in.csv_path.string() + " and " + in.summary_path.string());
     return kExitOk;
   } catch (const IoError& e) {
-    if (checkpoint_on_disk) {
-      std::fprintf(stderr, "formflight run: %s (the last checkpoint is kept: formflight run --resume %s)\n", e.what(),
-                   out_dir.c_str());
-    } else {
-      std::error_code ignored;
-      std::filesystem::remove(ResumableFile::partial_path(csv_path), ignored);
-      std::fprintf(stderr, "formflight run: %s\n", e.what());
-    }
-    return kExitFailure;
+    const bool kept = in.resuming || (outputs && outputs->checkpoint_on_disk());
+    if (!kept) remove_partial();
+    return kRunCommand.io_failure(e.what(), kept, in.out_dir);
   } catch (const std::exception& e) {
     // An internal failure: no half-written output stays behind (a checkpoint, if any, is kept).
-    if (!checkpoint_on_disk) {
-      std::error_code ignored;
-      std::filesystem::remove(ResumableFile::partial_path(csv_path), ignored);
-    }
-    std::fprintf(stderr, "formflight run: %s\n", e.what());
-    return kExitFailure;
+    if (!(in.resuming || (outputs && outputs->checkpoint_on_disk()))) remove_partial();
+    return kRunCommand.failure(e.what());
   }
+}
+
+int run(const RunOptions& options) {
+  RunInputs in;
+  if (const auto code = read_run_inputs(options, in)) return *code;
+  if (options.check) {
+    if (in.resuming) return kRunCommand.bad_input("--check does not resume");
+    in.scenario.path = in.scenario_path;
+    return run_check(in.scenario, in.out_dir, options.quiet, options.force);
+  }
+  if (const auto code = check_run_outputs(options, in)) return *code;
+  std::unique_ptr<Simulation> sim;
+  try {
+    sim = std::make_unique<Simulation>(in.setup);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", in.scenario_path.c_str(), e.what());
+    return kExitBadInput;
+  }
+  Scenario scenario = in.scenario;
+  return run_and_write(options, in, scenario, *sim);
 }
 
 }  // namespace

@@ -19,17 +19,13 @@ void remove_frames_checkpoint(const std::filesystem::path& out_dir) {
   if (ec) throw IoError("cannot remove " + frames_checkpoint_path(out_dir).string() + ": " + ec.message());
 }
 
-std::string interrupted_line(const std::string& command, const FramesInterrupted& e,
-                             const std::filesystem::path& out_dir) {
-  return "formflight " + command + ": interrupted after " + std::to_string(e.frames_done) +
-         " frames; checkpoint written; continue with: formflight " + command + " --resume " + out_dir.string();
+std::string frames_interrupted_state(const FramesInterrupted& e) {
+  return " after " + std::to_string(e.frames_done) + " frames; checkpoint written";
 }
 
-std::string failure_line(const std::string& command, const std::string& what, const std::filesystem::path& out_dir) {
+bool frames_checkpoint_kept(const std::filesystem::path& out_dir) {
   std::error_code ec;
-  const bool kept = !out_dir.empty() && std::filesystem::exists(frames_checkpoint_path(out_dir), ec);
-  return "formflight " + command + ": " + what +
-         (kept ? " (the last checkpoint is kept: formflight " + command + " --resume " + out_dir.string() + ")" : "");
+  return !out_dir.empty() && std::filesystem::exists(frames_checkpoint_path(out_dir), ec);
 }
 
 void write_frames_checkpoint(const std::filesystem::path& out_dir, const std::string& command, std::uint64_t input_hash,

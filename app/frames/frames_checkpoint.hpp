@@ -53,13 +53,11 @@ class FramesInterrupted : public std::runtime_error {
   long long frames_done;
 };
 
-// The lines a command prints (without the newline): "formflight COMMAND: interrupted after N
-// frames; checkpoint written; continue with: formflight COMMAND --resume DIR", and a failure
-// "formflight COMMAND: WHAT", ending in "(the last checkpoint is kept: formflight COMMAND --resume
-// DIR)" when out_dir holds a checkpoint.
-std::string interrupted_line(const std::string& command, const FramesInterrupted& e,
-                             const std::filesystem::path& out_dir);
-std::string failure_line(const std::string& command, const std::string& what, const std::filesystem::path& out_dir);
+// What an interrupted frame-writing command kept, for its message (app/cli/long_command.hpp):
+// " after N frames; checkpoint written".
+std::string frames_interrupted_state(const FramesInterrupted& e);
+// Whether out_dir (not empty) holds a frames checkpoint.
+bool frames_checkpoint_kept(const std::filesystem::path& out_dir);
 
 // A resumed run drew another image than the one on disk: what() names the frame.
 class FramesDiverged : public std::runtime_error {

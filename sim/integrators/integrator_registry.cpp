@@ -19,10 +19,13 @@ std::string_view to_string(RunStatus status) {
   return "unknown";
 }
 
-// The default is gauss_jackson8: for LEO formations (near-circular orbits, smooth forces) it
-// reaches the accuracy of dop853 at the same tolerance with 3 to 6 times fewer force
-// evaluations per revolution (docs/PERFORMANCE.md, "Integrators"). dop853 stays the
-// reference and the method for eccentric orbits and frequent restarts.
+// The default depends on the start (default_integrator; docs/OUTPUTS.md, "Which integrator"):
+// dop853 for three or more satellites, for thrust above kStrongCoupling (1e-3) of gravity, or for a
+// thrust direction that turns within kCloseApproachSteps (4) gauss_jackson8 steps; gauss_jackson8
+// otherwise. For LEO formations (near-circular orbits, smooth forces) gauss_jackson8 reaches the
+// accuracy of dop853 at the same tolerance with 3 to 6 times fewer force evaluations per revolution
+// (docs/PERFORMANCE.md, "Integrators"). dop853 stays the reference and the method for eccentric
+// orbits and frequent restarts.
 namespace {
 // The thrust must not turn within this many gauss_jackson8 steps at the start (the grid's own
 // hand-over threshold, kResolvedSteps in gauss_jackson.cpp).
