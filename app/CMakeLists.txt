@@ -36,7 +36,7 @@ target_compile_definitions(formflight_scenario PUBLIC FORMFLIGHT_DEFAULT_ASSET_D
 formflight_app_library(run LAYERS sim io interchange scenario)
 # The version that trajectory files name (only that file needs it: the others keep their cache keys).
 set_source_files_properties(run/trajectory_output.cpp PROPERTIES COMPILE_DEFINITIONS FORMFLIGHT_VERSION="${PROJECT_VERSION}")
-formflight_app_library(frames LAYERS sim render io run LIBRARIES PkgConfig::FFMPEG Threads::Threads)
+formflight_app_library(frames LAYERS sim render io scenario run LIBRARIES PkgConfig::FFMPEG Threads::Threads)
 formflight_app_library(replay LAYERS sim render io scenario frames)
 formflight_app_library(live LAYERS sim render io scenario frames replay
                        LIBRARIES PkgConfig::FORMFLIGHT_LIVE Boost::headers Threads::Threads)

@@ -178,6 +178,13 @@ void status_window(const Snapshot& snapshot, const ThetaHistory& history, const 
       ImGui::Text("%.2f", units::re_to_km(d.distance));
     }
     ImGui::EndTable();
+    // The averaged theory's theta period for the parameters in force, or in a few words why the
+    // theory does not apply (its validity flag, docs/THEORY.md).
+    if (snapshot.theory.valid) {
+      ImGui::Text("theory: %s period %.4g tu", symbols.theta, snapshot.theory.theta_period_tu);
+    } else if (!snapshot.theory.flag.empty()) {  // empty: not computed (a snapshot made by hand)
+      ImGui::TextDisabled("theory: no %s period (%s)", symbols.theta, snapshot.theory.flag.c_str());
+    }
   }
 
   // The strip chart: every pair's theta on the same symmetric scale, drawn as stacked PlotLines

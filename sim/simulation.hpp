@@ -56,6 +56,9 @@ class Simulation {
   // The parameters in force (the set-up's, with every applied change).
   const GravityConfig& gravity() const { return setup_.gravity; }
   const ThrustConfig& thrust() const { return setup_.thrust; }
+  // How many of the set-up's scheduled changes are applied so far (a viewer recomputes what depends
+  // on the parameters when this moves).
+  std::size_t scheduled_changes_applied() const { return next_change_; }
   RunStatus status() const { return status_; }
   // The located event that stopped the run; null while it runs or after a failure.
   const LocatedEvent* event() const {

@@ -4,6 +4,7 @@
 // (app/frames/snapshot_producer.hpp), consumed by render/, which otherwise takes only plain data
 // and helpers from sim (units, Vec3, the Hill frame, epoch formatting, ParameterChange).
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "sim/diagnostics/relative_motion.hpp"
@@ -11,6 +12,15 @@
 #include "sim/vec3.hpp"
 
 namespace ff {
+
+// The averaged theory's theta period of the pair (1, 2) for the state and parameters in force when
+// they were last set (the start, or the last parameter change), with its validity flag
+// (docs/THEORY.md, "Where it fails"): what the overlay shows beside the measured theta.
+struct SnapshotTheory {
+  bool valid = false;
+  double theta_period_tu = 0.0;  // when valid
+  std::string flag;              // when not valid: why, in a few words ("3 satellites", "no thruster")
+};
 
 struct Snapshot {
   double t_tu = 0.0;                   // time since the epoch
@@ -28,6 +38,7 @@ struct Snapshot {
   bool harmonics_available = false;  // the set-up has a gravity field file, so harmonics can be chosen
   double time_scale = 1.0;           // simulated seconds per wall second (display only)
   std::uint64_t force_evaluations = 0;
+  SnapshotTheory theory;
   // The simulation stopped here (an event's state, or the last good one): the last snapshot,
   // always shown as a frame so that an animation ends at the event.
   bool final_state = false;

@@ -7,6 +7,7 @@
 #include <tuple>
 #include <utility>
 
+#include "app/scenario/scenario_theory.hpp"
 #include "sim/diagnostics/run_statistics.hpp"
 #include "sim/ephemeris/earth_rotation.hpp"
 #include "sim/ephemeris/ephemeris.hpp"
@@ -67,7 +68,24 @@ SnapshotProducer::~SnapshotProducer() {
   thread_.join();
 }
 
-Snapshot simulation_snapshot(const Simulation& sim) {
+SnapshotTheory snapshot_theory(const Simulation& sim) {
+  SimulationSetup now;
+  now.initial = sim.state();
+  now.gravity = sim.gravity();
+  now.thrust = sim.thrust();
+  SnapshotTheory out;
+  try {
+    const theory::ThetaPrediction p = predict_setup_theta(now);
+    out.valid = p.valid;
+    out.theta_period_tu = p.valid ? p.period_tu : 0.0;
+    out.flag = p.valid ? "" : p.flag;
+  } catch (const std::domain_error&) {
+    out.flag = "not elliptic";  // a satellite off any ellipse: no elements, no theory
+  }
+  return out;
+}
+
+Snapshot simulation_snapshot(const Simulation& sim, const SnapshotTheory& theory) {
   const FormationState& state = sim.state();
   Snapshot s;
   s.t_tu = state.t_tu;
@@ -82,6 +100,7 @@ Snapshot simulation_snapshot(const Simulation& sim) {
   s.harmonics_available = !sim.gravity().field_path.empty();
   s.thrust_coupling = thrust.coupling;
   s.force_evaluations = sim.force_evaluations();
+  s.theory = theory;
   return s;
 }
 
@@ -104,6 +123,9 @@ void SnapshotProducer::run_lattice() {
   // same models as the forces (uniform rotation from the epoch angle, ERFA's Sun).
   const EarthRotation earth(setup_.gravity.epoch, true);
   const ChebyshevEphemeris sun(Body::sun, setup_.gravity.epoch);
+  // The theory of the parameters in force, recomputed when they change (here or by the schedule).
+  SnapshotTheory theory = snapshot_theory(sim_);
+  std::size_t scheduled_applied = sim_.scheduled_changes_applied();
   for (long long k = 0;; ++k) {
     double t_tu = 0.0;
     long long q = 0, i = 0;
@@ -126,7 +148,11 @@ void SnapshotProducer::run_lattice() {
     }
     if (status == RunStatus::ok)
       for (const ParameterChange& change : changes) sim_.apply(change);
-    Snapshot s = simulation_snapshot(sim_);
+    if (!changes.empty() || sim_.scheduled_changes_applied() != scheduled_applied) {
+      theory = snapshot_theory(sim_);
+      scheduled_applied = sim_.scheduled_changes_applied();
+    }
+    Snapshot s = simulation_snapshot(sim_, theory);
     s.final_state = status != RunStatus::ok;
     s.earth_angle_rad = earth.angle_rad(s.t_tu);
     s.sun_direction = sun.position(s.t_tu).normalized();

@@ -26,10 +26,15 @@
 
 namespace ff {
 
-// The snapshot of `sim`'s current state: t, r, v, the pairs' diagnostics and the parameters in
-// force (thrust law, thrusters, gravity model). The caller dresses it (Earth angle, Sun direction)
-// and sets time_scale where it has one. Shared by SnapshotProducer and LiveProducer.
-Snapshot simulation_snapshot(const Simulation& sim);
+// The snapshot of `sim`'s current state: t, r, v, the pairs' diagnostics, the parameters in force
+// (thrust law, thrusters, gravity model) and the theory of the parameters in force. The caller
+// dresses it (Earth angle, Sun direction) and sets time_scale where it has one. Shared by
+// SnapshotProducer and LiveProducer.
+Snapshot simulation_snapshot(const Simulation& sim, const SnapshotTheory& theory);
+
+// The theory of the pair (1, 2) from `sim`'s current state and parameters (predict_setup_theta):
+// computed at the start and after each parameter change, not per snapshot.
+SnapshotTheory snapshot_theory(const Simulation& sim);
 
 // A change and the lattice index it is applied at.
 struct ScheduledChange {

@@ -44,7 +44,7 @@ void LiveProducer::stop() {
 }
 
 Snapshot LiveProducer::snapshot_of(double time_scale) const {
-  Snapshot s = simulation_snapshot(sim_);
+  Snapshot s = simulation_snapshot(sim_, theory_);
   s.time_scale = time_scale;
   return s;
 }
@@ -78,6 +78,9 @@ void LiveProducer::run_frames() {
   double base_t = 0.0;
   long long base_q = 0;
   std::vector<Snapshot> trail;
+  // The theory of the parameters in force, recomputed when they change (by the user or the schedule).
+  theory_ = snapshot_theory(sim_);
+  std::size_t scheduled_applied = sim_.scheduled_changes_applied();
   for (long long q = 0;; ++q) {
     const RunStatus status = sim_.advance_to(base_t + static_cast<double>(q - base_q) * dt);
     std::vector<LiveChange> changes;
@@ -92,7 +95,10 @@ void LiveProducer::run_frames() {
     }
     if (status == RunStatus::ok) {
       for (const LiveChange& change : changes) {
-        if (change.parameters) sim_.apply(*change.parameters);
+        if (change.parameters) {
+          sim_.apply(*change.parameters);
+          theory_ = snapshot_theory(sim_);
+        }
         if (change.time_scale && *change.time_scale != time_scale) {
           time_scale = *change.time_scale;
           base_t = sim_.state().t_tu;
@@ -101,6 +107,10 @@ void LiveProducer::run_frames() {
           per_frame = trail_snapshots_per_frame(setup_.initial, dt);
         }
       }
+    }
+    if (sim_.scheduled_changes_applied() != scheduled_applied) {
+      theory_ = snapshot_theory(sim_);
+      scheduled_applied = sim_.scheduled_changes_applied();
     }
     LiveFrameSnapshots frame{q, std::move(trail), dressed(snapshot_of(time_scale))};
     trail.clear();

@@ -78,6 +78,7 @@ class LiveProducer {
 
   SimulationSetup setup_;
   Simulation sim_;
+  SnapshotTheory theory_;  // of the parameters in force (the producer thread's)
   double fps_, time_scale_;
   mutable std::mutex mutex_;
   std::condition_variable changed_;

@@ -171,141 +171,128 @@ void check_replay_outputs(const ReplayTimeline& tl, const ReplayRunOptions& o) {
         fail(snapshot_folder(o.out) / (s.text + ".png"));
 }
 
-ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
-  const ReplayHeader& h = tl.script.header;
-  ReplayResult result;
-  const auto empty_frame = ReplayFrame{};
-  const auto frame_at = [&](long long q) -> const ReplayFrame& {
-    const auto it = tl.at.find(q);
-    return it == tl.at.end() ? empty_frame : it->second;
-  };
+namespace {
 
-  // The view of frame 0.
-  render::RenderSettings view;
-  view.width_px = h.width_px;
-  view.height_px = h.height_px;
-  for (const ReplayStatement& s : frame_at(0).statements)
-    if (s.kind == Kind::set && is_view(s.name)) apply_view(s, view);
-
-  ReplayRecorder recorder(
-      {h.scenario, h.width_px, h.height_px, h.fps, h.overlay, tl.initial_time_per_frame_tu, tl.frames});
-  ReplayParameterState state = ReplayParameterState::of(tl.setup.thrust, tl.setup.gravity, tl.setup.initial.size());
-
-  // Statements of frame q: recorded, and the simulation sets folded into one change (after the
-  // overlay's change of the previous frame, `before`).
-  const auto script_changes = [&](long long q, ParameterChange before) {
-    const ReplayFrame& f = frame_at(q);
-    for (std::size_t i = 0; i < f.statements.size(); ++i) {
-      const ReplayStatement& s = f.statements[i];
-      const std::string line = statement_line(s);
-      if (line.empty()) continue;
-      recorder.statement(q, line);
-      if (s.kind != Kind::set) continue;
-      if (f.echo[i] && f.echo[i]->value != s.value)
-        throw ReplayDiverged("replay diverged at frame " + std::to_string(q) + ": " + f.echo[i]->at.file + ":" +
-                             std::to_string(f.echo[i]->at.line) + " records applied " + s.name + " " +
-                             f.echo[i]->value + " but the set gives " + s.value);
-      recorder.applied(q, s.name, s.value);
-      if (is_sim(s.name)) merge(before, change_of(s.name, s.value, s.number, state));
-    }
-    return before;
-  };
-
-  std::map<long long, std::vector<fs::path>> snapshots;
-  for (const auto& [q, f] : tl.at)
-    for (const ReplayStatement& s : f.statements)
-      if (s.kind == Kind::snapshot) snapshots[q].push_back(snapshot_folder(o.out) / (s.text + ".png"));
-
-  // Trail snapshots per frame: as live mode, from the time per frame in force (a pause keeps it).
-  const auto trail_counts = [&](const std::vector<double>& rates_tu) {
-    std::vector<long long> counts;
-    for (long long q = 0; q < tl.frames; ++q)
-      counts.push_back(trail_snapshots_per_frame(tl.setup.initial, rates_tu[q]));
-    return counts;
-  };
-
-  use_render_thread_defaults();
-  auto context = render::make_gl_context(render::parse_gl_backend(o.gl), view.width_px, view.height_px);
-  render::FrameRenderer renderer(*context, view, render::default_render_assets());
-  for (const auto& w : renderer.warnings()) result.warnings.push_back(w);
-  std::unique_ptr<render::Overlay> overlay;
-  if (h.overlay) {
-    overlay = std::make_unique<render::Overlay>(
-        *context,
-        render::OverlaySettings{view.width_px, view.height_px, static_cast<double>(h.fps), tl.time_scale.front()},
-        render::default_render_assets());
-    for (const auto& w : overlay->warnings()) result.warnings.push_back(w);
-  }
-  // The frame times and time-scales, which the overlay's Time-scale slider changes (from the frame
-  // after the one it moved in) unless this is a recording, whose recorded values are in already.
-  ReplayFrameClock clock = tl.clock;
-  std::vector<double> scales = tl.time_scale;
-  double overlay_scale = overlay ? overlay->time_scale() : 0.0;
-  const auto frame_view = [&](long long q) {
-    bool changed = false;
-    for (const ReplayStatement& s : frame_at(q).statements) {
-      if (s.kind == Kind::set && is_view(s.name)) {
-        apply_view(s, view);
-        changed = true;
-      }
-      if (s.kind == Kind::chapter && overlay) overlay->set_chapter(s.text);
-    }
-    if (changed && q > 0) renderer.set_view(view);
-    if (overlay && q > 0 && scales[q] != scales[q - 1]) {
-      overlay->set_time_scale(scales[q]);
-      overlay_scale = overlay->time_scale();
-    }
-  };
-  frame_view(0);
-
-  std::vector<std::unique_ptr<FrameSink>> sinks;
-  const VideoWriter* video = nullptr;
-  if (is_video(o.out)) {
-    if (o.out.has_parent_path()) fs::create_directories(o.out.parent_path());
-    auto writer = std::make_unique<VideoWriter>(o.out, view.width_px, view.height_px, FrameRate(h.fps), o.crf, o.preset,
-                                                kEncoderThreads);
-    video = writer.get();
-    sinks.push_back(std::move(writer));
-  } else {
-    fs::create_directories(o.out);
-    sinks.push_back(
-        std::make_unique<PngSequenceWriter>(o.out, view.width_px, view.height_px, "frame_%06d.png", o.resume_from));
-  }
-  if (!o.frames_dir.empty()) {
-    fs::create_directories(o.frames_dir);
-    sinks.push_back(std::make_unique<PngSequenceWriter>(o.frames_dir, view.width_px, view.height_px, "frame_%06d.png",
-                                                        o.resume_from));
-  }
-  FrameTap tap(std::make_unique<FrameSinks>(std::move(sinks)), std::move(snapshots), o);
-
-  std::vector<ScheduledChange> first;
-  if (ParameterChange c = script_changes(0, {}); !c.empty()) first.push_back({0, std::move(c)});
-  SnapshotProducer producer(tl.setup, tl.frame_times_tu, trail_counts(tl.clock.rates()), 256, first, true);
-  producer.open_frame(0);
-
-  // Recordings: the overlay's recorded changes in frame order, matched against what the overlay
-  // does (each by the end of the frame it is recorded in), and applied at the next frame.
+// The state of a replay being played, shared by the steps of a frame: the view in force, the
+// recorder, the parameters in force, the frame clock (which the overlay's Time-scale slider may
+// move), the overlay's recorded changes still to be matched, the drags in progress.
+struct ReplayPlay {
+  // An overlay change of a recording, matched against what the overlay does by the end of its frame.
   struct Recorded {
     long long frame;
     const ReplayStatement* applied;
   };
-  std::deque<Recorded> recorded;
-  for (const auto& [q, f] : tl.at)
-    for (const ReplayStatement& s : f.overlay_applied) recorded.push_back({q, &s});
 
-  std::vector<Drag> drags;
-  Progress progress("replay " + tl.script.file.filename().string(), static_cast<double>(tl.frames), "frames", o.quiet);
+  ReplayPlay(const ReplayTimeline& timeline, const ReplayRunOptions& options, ReplayResult& out)
+      : tl(timeline),
+        o(options),
+        result(out),
+        h(timeline.script.header),
+        recorder({h.scenario, h.width_px, h.height_px, h.fps, h.overlay, tl.initial_time_per_frame_tu, tl.frames}),
+        state(ReplayParameterState::of(tl.setup.thrust, tl.setup.gravity, tl.setup.initial.size())),
+        clock(tl.clock),
+        scales(tl.time_scale) {
+    view.width_px = h.width_px;
+    view.height_px = h.height_px;
+    for (const ReplayStatement& st : frame_at(0).statements)
+      if (st.kind == Kind::set && is_view(st.name)) apply_view(st, view);
+    for (const auto& [q, f] : tl.at)
+      for (const ReplayStatement& st : f.overlay_applied) recorded.push_back({q, &st});
+  }
 
-  // After frame q's overlay: the simulation changes of frame q + 1, then release it.
-  const auto end_of_frame = [&](long long q, const std::optional<ParameterChange>& made) {
-    ParameterChange next;
-    std::vector<std::pair<std::string, std::string>> values;
-    if (made) values = applied_values(*made, state);
-    std::optional<double> new_scale;
-    if (overlay && overlay->time_scale() != overlay_scale) {
-      new_scale = overlay_scale = overlay->time_scale();
-      values.emplace_back("time-scale", shortest_number(*new_scale));
+  const ReplayFrame& frame_at(long long q) const {
+    const auto it = tl.at.find(q);
+    return it == tl.at.end() ? empty_frame : it->second;
+  }
+
+  // Statements of frame q: recorded, and the simulation sets folded into one change (after the
+  // overlay's change of the previous frame, `before`).
+  ParameterChange script_changes(long long q, ParameterChange before) {
+    const ReplayFrame& f = frame_at(q);
+    for (std::size_t i = 0; i < f.statements.size(); ++i) {
+      const ReplayStatement& st = f.statements[i];
+      const std::string line = statement_line(st);
+      if (line.empty()) continue;
+      recorder.statement(q, line);
+      if (st.kind != Kind::set) continue;
+      if (f.echo[i] && f.echo[i]->value != st.value)
+        throw ReplayDiverged("replay diverged at frame " + std::to_string(q) + ": " + f.echo[i]->at.file + ":" +
+                             std::to_string(f.echo[i]->at.line) + " records applied " + st.name + " " +
+                             f.echo[i]->value + " but the set gives " + st.value);
+      recorder.applied(q, st.name, st.value);
+      if (is_sim(st.name)) merge(before, change_of(st.name, st.value, st.number, state));
     }
+    return before;
+  }
+
+  // Trail snapshots per frame: as live mode, from the time per frame in force (a pause keeps it).
+  std::vector<long long> trail_counts(const std::vector<double>& rates_tu) const {
+    std::vector<long long> counts;
+    for (long long q = 0; q < tl.frames; ++q)
+      counts.push_back(trail_snapshots_per_frame(tl.setup.initial, rates_tu[q]));
+    return counts;
+  }
+
+  // The view, chapter and time-scale of frame q.
+  void frame_view(long long q) {
+    bool changed = false;
+    for (const ReplayStatement& st : frame_at(q).statements) {
+      if (st.kind == Kind::set && is_view(st.name)) {
+        apply_view(st, view);
+        changed = true;
+      }
+      if (st.kind == Kind::chapter && overlay) overlay->set_chapter(st.text);
+    }
+    if (changed && q > 0) renderer->set_view(view);
+    if (overlay && q > 0 && scales[q] != scales[q - 1]) {
+      overlay->set_time_scale(scales[q]);
+      overlay_scale = overlay->time_scale();
+    }
+  }
+
+  // Frame q's input statements fed to the overlay (clicks and drags at their widgets' places).
+  void feed_input(long long q) {
+    const auto feed = [&](const render::InputEvent& e) {
+      overlay->feed(e);
+      recorder.input(q, e);
+    };
+    for (const ReplayStatement& st : frame_at(q).statements) {
+      if (st.kind == Kind::input) feed(st.event);
+      if (st.kind != Kind::click && st.kind != Kind::drag) continue;
+      const auto rect = overlay->widget_rect(st.text);
+      if (!rect)
+        st.at.fail("no widget \"" + st.text + "\" on screen in frame " + std::to_string(q - 1) +
+                   "; widgets: " + widget_list(*overlay));
+      result.targets.push_back({q, st.text, *rect});
+      if (st.kind == Kind::click) {
+        feed(render::InputEvent::move(std::floor(rect->centre_x()), std::floor(rect->centre_y())));
+        feed(render::InputEvent::press(render::MouseButton::left));
+        feed(render::InputEvent::release(render::MouseButton::left));
+      } else {
+        drags.push_back({*rect, st.number, st.number_end, q, st.frames});
+        feed(render::InputEvent::move(rect->slider_x(st.number), std::floor(rect->centre_y())));
+        feed(render::InputEvent::press(render::MouseButton::left));
+      }
+    }
+    for (auto it = drags.begin(); it != drags.end();) {
+      const long long j = q - it->start;
+      if (j >= 1) {
+        const double f = it->from + (it->to - it->from) * (static_cast<double>(j) / static_cast<double>(it->frames));
+        feed(
+            render::InputEvent::move(it->rect.slider_x(j == it->frames ? it->to : f), std::floor(it->rect.centre_y())));
+        if (j == it->frames) {
+          feed(render::InputEvent::release(render::MouseButton::left));
+          it = drags.erase(it);
+          continue;
+        }
+      }
+      ++it;
+    }
+  }
+
+  // The overlay's values changed in frame q: recorded, or (a recording) matched against the
+  // recording's next change.
+  void match_overlay_values(long long q, const std::vector<std::pair<std::string, std::string>>& values) {
     for (const auto& [name, value] : values) {
       result.overlay_applied.push_back("frame " + std::to_string(q) + ": applied " + name + " " + value);
       if (!tl.recording) {
@@ -321,6 +308,36 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
                              expected->at.file + ":" + std::to_string(expected->at.line) + ")"));
       recorded.pop_front();
     }
+  }
+
+  // A recording: every recorded change of frames up to q was made; the recorded values are what
+  // is applied at the next frame.
+  ParameterChange recorded_changes(long long q) {
+    if (!recorded.empty() && recorded.front().frame <= q) {
+      const ReplayStatement& st = *recorded.front().applied;
+      throw ReplayDiverged("replay diverged at frame " + std::to_string(recorded.front().frame) +
+                           ": the recording applies " + st.name + " " + st.value + " (" + st.at.file + ":" +
+                           std::to_string(st.at.line) + ") but the overlay made no such change");
+    }
+    ParameterChange next;
+    for (const ReplayStatement& st : frame_at(q).overlay_applied) {
+      recorder.overlay_applied(q, st.name, st.value);
+      merge(next, change_of(st.name, st.value, st.number, state));
+    }
+    return next;
+  }
+
+  // After frame q's overlay: the simulation changes of frame q + 1, then release it.
+  void end_of_frame(long long q, const std::optional<ParameterChange>& made) {
+    ParameterChange next;
+    std::vector<std::pair<std::string, std::string>> values;
+    if (made) values = applied_values(*made, state);
+    std::optional<double> new_scale;
+    if (overlay && overlay->time_scale() != overlay_scale) {
+      new_scale = overlay_scale = overlay->time_scale();
+      values.emplace_back("time-scale", shortest_number(*new_scale));
+    }
+    match_overlay_values(q, values);
     if (!tl.recording) {
       if (made) {
         state.apply(*made);
@@ -331,96 +348,128 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
         clock.compute();
         scales.assign(clock.scales().begin(), clock.scales().begin() + tl.frames);
         if (q + 2 < tl.frames)
-          producer.retime(q + 2, {clock.times().begin(), clock.times().begin() + tl.frames},
-                          trail_counts(clock.rates()));
+          producer->retime(q + 2, {clock.times().begin(), clock.times().begin() + tl.frames},
+                           trail_counts(clock.rates()));
       }
-    }
-    if (tl.recording) {
-      if (!recorded.empty() && recorded.front().frame <= q) {
-        const ReplayStatement& s = *recorded.front().applied;
-        throw ReplayDiverged("replay diverged at frame " + std::to_string(recorded.front().frame) +
-                             ": the recording applies " + s.name + " " + s.value + " (" + s.at.file + ":" +
-                             std::to_string(s.at.line) + ") but the overlay made no such change");
-      }
-      // The recorded values are what is applied.
-      for (const ReplayStatement& s : frame_at(q).overlay_applied) {
-        recorder.overlay_applied(q, s.name, s.value);
-        merge(next, change_of(s.name, s.value, s.number, state));
-      }
+    } else {
+      next = recorded_changes(q);
     }
     if (q + 1 < tl.frames) {
       ParameterChange c = script_changes(q + 1, std::move(next));
-      if (!c.empty()) producer.schedule(producer.frame_index(q + 1), std::move(c));
-      producer.open_frame(q + 1);
+      if (!c.empty()) producer->schedule(producer->frame_index(q + 1), std::move(c));
+      producer->open_frame(q + 1);
     }
-  };
+  }
+
+  const ReplayTimeline& tl;
+  const ReplayRunOptions& o;
+  ReplayResult& result;
+  const ReplayHeader& h;
+  const ReplayFrame empty_frame{};
+  render::RenderSettings view;
+  ReplayRecorder recorder;
+  ReplayParameterState state;
+  // The frame times and time-scales, which the overlay's Time-scale slider changes (from the frame
+  // after the one it moved in) unless this is a recording, whose recorded values are in already.
+  ReplayFrameClock clock;
+  std::vector<double> scales;
+  double overlay_scale = 0.0;
+  std::deque<Recorded> recorded;
+  std::vector<Drag> drags;
+  render::FrameRenderer* renderer = nullptr;
+  render::Overlay* overlay = nullptr;
+  SnapshotProducer* producer = nullptr;
+};
+
+// The frame sinks of the replay's outputs (the MP4 or PNG folder of --out, --frames-dir), behind
+// the tap that hashes every frame and writes the snapshots.
+std::unique_ptr<FrameTap> replay_sinks(const ReplayTimeline& tl, const ReplayRunOptions& o,
+                                       const render::RenderSettings& view, const VideoWriter*& video) {
+  std::map<long long, std::vector<fs::path>> snapshots;
+  for (const auto& [q, f] : tl.at)
+    for (const ReplayStatement& s : f.statements)
+      if (s.kind == Kind::snapshot) snapshots[q].push_back(snapshot_folder(o.out) / (s.text + ".png"));
+  std::vector<std::unique_ptr<FrameSink>> sinks;
+  const int w = view.width_px, h = view.height_px;
+  if (is_video(o.out)) {
+    if (o.out.has_parent_path()) fs::create_directories(o.out.parent_path());
+    auto writer =
+        std::make_unique<VideoWriter>(o.out, w, h, FrameRate(tl.script.header.fps), o.crf, o.preset, kEncoderThreads);
+    video = writer.get();
+    sinks.push_back(std::move(writer));
+  } else {
+    fs::create_directories(o.out);
+    sinks.push_back(std::make_unique<PngSequenceWriter>(o.out, w, h, "frame_%06d.png", o.resume_from));
+  }
+  if (!o.frames_dir.empty()) {
+    fs::create_directories(o.frames_dir);
+    sinks.push_back(std::make_unique<PngSequenceWriter>(o.frames_dir, w, h, "frame_%06d.png", o.resume_from));
+  }
+  return std::make_unique<FrameTap>(std::make_unique<FrameSinks>(std::move(sinks)), std::move(snapshots), o);
+}
+
+}  // namespace
+
+ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
+  ReplayResult result;
+  ReplayPlay play(tl, o, result);
+  const ReplayHeader& h = tl.script.header;
+  use_render_thread_defaults();
+  auto context = render::make_gl_context(render::parse_gl_backend(o.gl), play.view.width_px, play.view.height_px);
+  render::FrameRenderer renderer(*context, play.view, render::default_render_assets());
+  play.renderer = &renderer;
+  for (const auto& w : renderer.warnings()) result.warnings.push_back(w);
+  std::unique_ptr<render::Overlay> overlay;
+  if (h.overlay) {
+    overlay =
+        std::make_unique<render::Overlay>(*context,
+                                          render::OverlaySettings{play.view.width_px, play.view.height_px,
+                                                                  static_cast<double>(h.fps), tl.time_scale.front()},
+                                          render::default_render_assets());
+    for (const auto& w : overlay->warnings()) result.warnings.push_back(w);
+    play.overlay = overlay.get();
+    play.overlay_scale = overlay->time_scale();
+  }
+  play.frame_view(0);
+  const VideoWriter* video = nullptr;
+  std::unique_ptr<FrameTap> tap = replay_sinks(tl, o, play.view, video);
+
+  std::vector<ScheduledChange> first;
+  if (ParameterChange c = play.script_changes(0, {}); !c.empty()) first.push_back({0, std::move(c)});
+  SnapshotProducer producer(tl.setup, tl.frame_times_tu, play.trail_counts(tl.clock.rates()), 256, first, true);
+  play.producer = &producer;
+  producer.open_frame(0);
+  Progress progress("replay " + tl.script.file.filename().string(), static_cast<double>(tl.frames), "frames", o.quiet);
 
   PipelineOptions pipeline_options;
   pipeline_options.is_frame = [&producer](long long k) { return producer.is_frame_index(k); };
   pipeline_options.sequential = o.sequential;
   pipeline_options.video = video;
-  RenderPipeline pipeline(producer, renderer, tap, pipeline_options);
+  RenderPipeline pipeline(producer, renderer, *tap, pipeline_options);
   long long drawn_frame = 0;  // the frame being drawn
   if (overlay) {
     pipeline.set_overlay([&](const Snapshot& snapshot) {
-      const long long q = drawn_frame;
       overlay->push(snapshot);
-      const auto feed = [&](const render::InputEvent& e) {
-        overlay->feed(e);
-        recorder.input(q, e);
-      };
-      for (const ReplayStatement& s : frame_at(q).statements) {
-        if (s.kind == Kind::input) feed(s.event);
-        if (s.kind != Kind::click && s.kind != Kind::drag) continue;
-        const auto rect = overlay->widget_rect(s.text);
-        if (!rect)
-          s.at.fail("no widget \"" + s.text + "\" on screen in frame " + std::to_string(q - 1) +
-                    "; widgets: " + widget_list(*overlay));
-        result.targets.push_back({q, s.text, *rect});
-        if (s.kind == Kind::click) {
-          feed(render::InputEvent::move(std::floor(rect->centre_x()), std::floor(rect->centre_y())));
-          feed(render::InputEvent::press(render::MouseButton::left));
-          feed(render::InputEvent::release(render::MouseButton::left));
-        } else {
-          drags.push_back({*rect, s.number, s.number_end, q, s.frames});
-          feed(render::InputEvent::move(rect->slider_x(s.number), std::floor(rect->centre_y())));
-          feed(render::InputEvent::press(render::MouseButton::left));
-        }
-      }
-      for (auto it = drags.begin(); it != drags.end();) {
-        const long long j = q - it->start;
-        if (j >= 1) {
-          const double f = it->from + (it->to - it->from) * (static_cast<double>(j) / static_cast<double>(it->frames));
-          feed(render::InputEvent::move(it->rect.slider_x(j == it->frames ? it->to : f),
-                                        std::floor(it->rect.centre_y())));
-          if (j == it->frames) {
-            feed(render::InputEvent::release(render::MouseButton::left));
-            it = drags.erase(it);
-            continue;
-          }
-        }
-        ++it;
-      }
-      end_of_frame(q, overlay->draw(renderer.framebuffer()));
+      play.feed_input(drawn_frame);
+      play.end_of_frame(drawn_frame, overlay->draw(renderer.framebuffer()));
     });
   }
   pipeline.set_frame_done([&](const Snapshot& snapshot, long long drawn) {
-    const long long q = drawn - 1;
-    if (!overlay) end_of_frame(q, std::nullopt);
+    if (!overlay) play.end_of_frame(drawn - 1, std::nullopt);
     result.frames.push_back({state_hash(snapshot), 0});
     result.final_sim = result.frames.back().sim;
     drawn_frame = drawn;
-    if (drawn < tl.frames) frame_view(drawn);
+    if (drawn < tl.frames) play.frame_view(drawn);
     progress.update(static_cast<double>(drawn));
   });
   const long long written = pipeline.run();
-  const auto& image_hashes = tap.hashes();
+  const auto& image_hashes = tap->hashes();
   for (std::size_t q = 0; q < result.frames.size() && q < image_hashes.size(); ++q)
     result.frames[q].image = image_hashes[q];
   result.status = producer.status();
   progress.finish(o.quiet ? "" : "wrote " + std::to_string(written) + " frames to " + o.out.string());
-  result.recording = recorder.text(o.record.empty() ? fs::path(".") : o.record.parent_path());
-  if (!o.record.empty()) recorder.write(o.record);
+  result.recording = play.recorder.text(o.record.empty() ? fs::path(".") : o.record.parent_path());
+  if (!o.record.empty()) play.recorder.write(o.record);
   return result;
 }
 

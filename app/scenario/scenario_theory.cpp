@@ -1,6 +1,7 @@
 #include "app/scenario/scenario_theory.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "sim/gravity/gravity_field.hpp"
 #include "sim/units.hpp"
@@ -28,6 +29,7 @@ theory::ThetaPrediction predict_setup_theta(const SimulationSetup& setup) {
   if (initial.size() != 2) {
     out.reason = initial.size() < 2 ? "one satellite: there is no pair"
                                     : "more than two satellites: the pair theory does not apply";
+    out.flag = std::to_string(initial.size()) + (initial.size() == 1 ? " satellite" : " satellites");
     return out;
   }
   const ThrustConfig& thrust = setup.thrust;

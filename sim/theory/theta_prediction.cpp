@@ -54,9 +54,10 @@ double zero_mean_antiderivative(const std::vector<double>& g, double w0) {
 // harmonics up to about 3 per orbit (e^(i 2u) times e^(+-i M)), so 64 samples average them to rounding.
 constexpr int kAveragingSamples = 64;
 
-ThetaPrediction invalid(ThetaPrediction p, std::string reason) {
+ThetaPrediction invalid(ThetaPrediction p, std::string reason, std::string flag) {
   p.valid = false;
   p.reason = std::move(reason);
+  p.flag = std::move(flag);
   return p;
 }
 
@@ -144,24 +145,27 @@ ThetaPrediction predict_theta(const PairStart& s) {
   const Vec3 h = s.r1.cross(s.v1);
   out.inclination_rad = det::acos(std::clamp(h.z() / h.norm(), -1.0, 1.0));
   out.thrusters_factor = (s.thruster_1 && s.thruster_2) ? kBothThrustersFactor : kOneThrusterFactor;
-  if (s.terms.empty() || !(s.thruster_1 || s.thruster_2)) return invalid(out, "no thruster acts on the pair");
+  if (s.terms.empty() || !(s.thruster_1 || s.thruster_2))
+    return invalid(out, "no thruster acts on the pair", "no thruster");
   if (!(out.etilde >= kMinimumEtilde))
-    return invalid(out, "etilde below 1e-4: the first-order pair model does not hold");
+    return invalid(out, "etilde below 1e-4: the first-order pair model does not hold", "etilde < 1e-4");
   // The phase w of the relative ellipse: x = -a etilde cos w radial, y = a (theta + 2 etilde sin w)
   // along-track, i.e. cos w = delta_e . r_hat / etilde and sin w = -delta_e . t_hat / etilde.
   const HillFrame frame = HillFrame::of(s.r1, s.v1);
   out.phase_w0_rad = det::atan2(-delta_e.dot(frame.y_along_track), delta_e.dot(frame.x_radial));
   const double t0 = out.theta0_rad / out.etilde;
   if (!(std::abs(t0) < kMaximumAmplitudeRatio))
-    return invalid(out, "the start is at |theta| >= 1.95 etilde, near the collision limit");
+    return invalid(out, "the start is at |theta| >= 1.95 etilde, near the collision limit", "near collision");
 
   const ThetaPotential potential{out.a_mean, out.etilde, s.terms, out.thrusters_factor};
   const double omega_squared = theta_omega_squared(out.a_mean, out.etilde, s.terms, out.thrusters_factor);
-  if (!(omega_squared > 0.0)) return invalid(out, "omega^2 <= 0: the averaged thrust does not restore theta");
+  if (!(omega_squared > 0.0))
+    return invalid(out, "omega^2 <= 0: the averaged thrust does not restore theta", "omega^2 <= 0");
   out.harmonic_period_tu = units::two_pi / std::sqrt(omega_squared);
   const double n_mean = det::pow(out.a_mean, -1.5);
   if (out.harmonic_period_tu < kMinimumPeriodInOrbits * units::two_pi / n_mean)
-    return invalid(out, "thrust too strong: the theta period is under 20 orbits, averaging does not hold");
+    return invalid(out, "thrust too strong: the theta period is under 20 orbits, averaging does not hold",
+                   "thrust too strong");
 
   out.delta_a_thrust_offset = -thrust_short_period_delta_a(potential, s.thruster_1, s.thruster_2, t0, out.phase_w0_rad);
   out.delta_a_mean = out.delta_a_osculating + out.delta_a_j2_offset + out.delta_a_thrust_offset;
@@ -169,11 +173,12 @@ ThetaPrediction predict_theta(const PairStart& s) {
   try {
     out.amplitude_ratio = theta_amplitude_ratio(potential, t0, out.theta_rate0_rad_per_tu / out.etilde);
   } catch (const std::domain_error&) {
-    return invalid(out, "the energy reaches theta = 2 etilde: the pair would collide, no bounded oscillation");
+    return invalid(out, "the energy reaches theta = 2 etilde: the pair would collide, no bounded oscillation",
+                   "would collide");
   }
   out.amplitude_rad = out.amplitude_ratio * out.etilde;
   if (out.amplitude_ratio > kMaximumAmplitudeRatio)
-    return invalid(out, "amplitude above 1.95 etilde, near the collision limit");
+    return invalid(out, "amplitude above 1.95 etilde, near the collision limit", "near collision");
   out.anharmonic_factor = anharmonic_period_factor(potential, out.amplitude_ratio);
   const double cos_i = det::cos(out.inclination_rad);
   out.j2_period_factor = 1.0 + (kJ2PeriodConstant + kJ2PeriodCos2 * cos_i * cos_i) * s.j2 / (out.a_mean * out.a_mean);

@@ -65,6 +65,7 @@ struct PairStart {
 struct ThetaPrediction {
   bool valid = false;
   std::string reason;                  // why not valid (empty when valid)
+  std::string flag;                    // the reason in a few words, for displays (the overlay)
   double a_mean = 0.0;                 // (a1 + a2) / 2 of the mean elements, R_E
   double delta_a_osculating = 0.0;     // a2 - a1 osculating, R_E
   double delta_a_j2_offset = 0.0;      // mean minus osculating a2 - a1 from J2, R_E

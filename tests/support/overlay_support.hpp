@@ -17,6 +17,7 @@ inline Snapshot overlay_snapshot(double t_tu, double epsilon = 1e-6) {
   s.thrust_terms = {{1.0, epsilon}};
   s.thrust_coupling = ThrustCoupling::pairwise;
   s.has_thruster = {true, true, true};
+  s.theory.flag = "3 satellites";  // what snapshot_theory says of a triangle
   s.gravity = GravityKind::j2;
   s.harmonics_available = true;
   return s;
