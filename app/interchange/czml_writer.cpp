@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "app/interchange/trajectory_oem.hpp"
@@ -27,6 +29,21 @@ void append_number(std::string& out, double x) {
 
 // Rounded to the written resolution: 1 m for positions, 1 ms for times.
 double rounded(double x, double resolution) { return std::round(x / resolution) * resolution; }
+
+// x with at most `decimals` digits after the point, trailing zeros dropped ("-3241.8783", "12.5",
+// "0"): the shortest text of a value rounded to a decimal resolution, which the shortest
+// round-trip form of the rounded double is not ("-3241.8783000000003").
+void append_fixed(std::string& out, double x, int decimals) {
+  char buffer[48];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::fixed, decimals);
+  std::string_view text(buffer, static_cast<std::size_t>(result.ptr - buffer));
+  if (text.find('.') != std::string_view::npos) {
+    while (text.back() == '0') text.remove_suffix(1);
+    if (text.back() == '.') text.remove_suffix(1);
+  }
+  if (text == "-0") text = "0";
+  out.append(text);
+}
 
 void append_json_string(std::string& out, const std::string& text) {
   out += '"';
@@ -55,11 +72,16 @@ struct PositionInterval {
   std::vector<std::size_t> kept;
 };
 
-// A satellite's position as Cesium will see it: a Lagrange degree and three intervals (the
-// middle one downsampled, the two ends with every run sample, where a sparse window could not be
-// centred), or one interval with every sample for short runs.
+// A satellite's position as Cesium will see it: LAGRANGE through positions or HERMITE through
+// positions and velocities, a degree, and three intervals (the middle one downsampled, the two ends
+// with every run sample, where a sparse window could not be centred), or one interval with every
+// sample for short runs.
 struct Downsampled {
-  int degree = 5;
+  bool hermite = false;
+  int degree = 5;  // Lagrange: points - 1; Hermite: 2 points - 1 (a value and a slope per point)
+  int points() const { return hermite ? (degree + 1) / 2 : degree + 1; }
+  // The bytes a kept sample costs in the file, about: 4 numbers, or 7 with the velocity.
+  std::size_t cost() const { return kept() * (hermite ? 7 : 4); }
   std::vector<PositionInterval> intervals;
   double worst_km = 0.0;
   std::size_t kept() const {
@@ -128,12 +150,72 @@ double lagrange_error_km(const Trajectory& tr, std::size_t k, const std::vector<
   return worst;
 }
 
-// The three intervals for a stride and degree (one with every sample when the run is too short).
-Downsampled intervals_for(std::size_t samples, std::size_t stride, int degree) {
+// As lagrange_error_km, for Cesium's HERMITE interpolation through the positions and velocities of
+// `points` kept samples (HermitePolynomialApproximation with one derivative: its window of
+// max(floor((degree + 1) / 2), 2) samples, chosen as for LAGRANGE). The interpolant is
+// sum_a h_a(t) r_a + g_a(t) v_a with l_a the Lagrange basis of the window's times,
+// h_a = (1 - 2 l_a'(t_a) (t - t_a)) l_a^2 and g_a = (t - t_a) l_a^2; the weights of an evenly strided
+// window depend only on the offset from its first sample and are computed once per offset.
+double hermite_error_km(const Trajectory& tr, std::size_t k, const std::vector<std::size_t>& kept, std::size_t points,
+                        std::size_t lo, std::size_t hi, double limit_km) {
+  points = std::min(points, kept.size());
+  const std::size_t stride = kept.size() > 1 ? kept[1] - kept[0] : 1;
+  struct Weights {
+    std::vector<double> h, g;
+  };
+  std::vector<Weights> cached(stride * points);
+  const auto weights_of = [&](std::size_t first, std::size_t i, Weights& w) {
+    const double t = tr.t_tu[i];
+    w.h.assign(points, 0.0);
+    w.g.assign(points, 0.0);
+    for (std::size_t a = 0; a < points; ++a) {
+      const double ta = tr.t_tu[kept[first + a]];
+      double l = 1.0, slope = 0.0;
+      for (std::size_t b = 0; b < points; ++b) {
+        if (b == a) continue;
+        const double tb = tr.t_tu[kept[first + b]];
+        l *= (t - tb) / (ta - tb);
+        slope += 1.0 / (ta - tb);
+      }
+      w.h[a] = (1.0 - 2.0 * slope * (t - ta)) * l * l;
+      w.g[a] = (t - ta) * l * l;
+    }
+  };
+  Weights direct;
+  double worst = 0.0;
+  std::size_t j = 0;  // kept[j] <= i < kept[j + 1]
+  for (std::size_t i = lo; i <= hi; ++i) {
+    while (j + 1 < kept.size() && kept[j + 1] <= i) ++j;
+    if (kept[j] == i) continue;  // Cesium returns a sample as it is
+    const std::size_t back = (points - 1) / 2;
+    std::size_t first = j >= back ? j - back : 0;
+    first = std::min(first, kept.size() - points);
+    const Weights* w = &direct;
+    if (kept[first + points - 1] - kept[first] == stride * (points - 1)) {
+      Weights& slot = cached[i - kept[first]];
+      if (slot.h.empty()) weights_of(first, i, slot);
+      w = &slot;
+    } else {
+      weights_of(first, i, direct);
+    }
+    Vec3 sum = Vec3::Zero();
+    for (std::size_t a = 0; a < points; ++a)
+      sum += w->h[a] * tr.position(kept[first + a], k) + w->g[a] * tr.velocity(kept[first + a], k);
+    worst = std::max(worst, units::re_to_km((sum - tr.position(i, k)).norm()));
+    if (worst > limit_km) return worst;
+  }
+  return worst;
+}
+
+// The three intervals for a stride, algorithm and degree (one with every sample when the run is too
+// short).
+Downsampled intervals_for(std::size_t samples, std::size_t stride, bool hermite, int degree) {
   Downsampled d;
+  d.hermite = hermite;
   d.degree = degree;
-  const std::size_t edge = stride * static_cast<std::size_t>(degree);
-  const std::size_t reach = static_cast<std::size_t>(degree);
+  const std::size_t span = static_cast<std::size_t>(d.points() - 1);  // a window's reach in kept samples
+  const std::size_t edge = stride * span;
+  const std::size_t reach = span;
   if (stride == 1 || samples <= 4 * edge + 2 * reach) {
     d.intervals.push_back(PositionInterval{0, samples - 1, every(0, samples - 1)});
     return d;
@@ -149,26 +231,33 @@ Downsampled intervals_for(std::size_t samples, std::size_t stride, int degree) {
 double error_km(const Trajectory& tr, std::size_t k, const Downsampled& d, double limit_km) {
   double worst = 0.0;
   for (const PositionInterval& interval : d.intervals) {
-    worst = std::max(worst, lagrange_error_km(tr, k, interval.kept, d.degree, interval.first, interval.last, limit_km));
+    worst = std::max(
+        worst, d.hermite ? hermite_error_km(tr, k, interval.kept, static_cast<std::size_t>(d.points()), interval.first,
+                                            interval.last, limit_km)
+                         : lagrange_error_km(tr, k, interval.kept, d.degree, interval.first, interval.last, limit_km));
     if (worst > limit_km) break;
   }
   return worst;
 }
 
+// The smallest file within the bound: for each algorithm and degree the largest stride that fits
+// (doubling, then bisection between the last stride that fitted and the first that did not).
 Downsampled downsample(const Trajectory& tr, std::size_t k, double error_bound_km) {
   // Leave room in the bound for the rounding of the written numbers: positions to 1 m (0.9 m at
-  // most), times to 1 ms (under 4 m of orbital motion).
+  // most), velocities to 0.1 mm/s (under 1 m over a window), times to 1 ms (under 4 m of orbital
+  // motion).
   const double budget_km = error_bound_km - 0.005;
-  Downsampled best = intervals_for(tr.samples(), 1, 5);
-  for (const int degree : {5, 7, 9, 11, 13, 15}) {
-    const auto fits = [&](std::size_t stride, Downsampled& out) {
-      out = intervals_for(tr.samples(), stride, degree);
+  Downsampled best = intervals_for(tr.samples(), 1, false, 5);
+  const std::pair<bool, int> methods[] = {{false, 5}, {false, 7}, {false, 9}, {false, 11}, {false, 13}, {false, 15},
+                                          {true, 5},  {true, 7},  {true, 9},  {true, 11},  {true, 13},  {true, 15}};
+  for (const auto& [hermite, degree] : methods) {
+    const auto fits = [&, hermite = hermite, degree = degree](std::size_t stride, Downsampled& out) {
+      out = intervals_for(tr.samples(), stride, hermite, degree);
       out.worst_km = error_km(tr, k, out, budget_km);
       return out.worst_km <= budget_km;
     };
-    // Doubling, then bisection between the last stride that fitted and the first that did not.
     std::size_t good = 1;
-    Downsampled good_d = intervals_for(tr.samples(), 1, degree);
+    Downsampled good_d = intervals_for(tr.samples(), 1, hermite, degree);
     Downsampled trial;
     std::size_t bad = 0;
     for (std::size_t stride = 2; stride < tr.samples(); stride *= 2) {
@@ -189,7 +278,7 @@ Downsampled downsample(const Trajectory& tr, std::size_t k, double error_bound_k
         bad = middle;
       }
     }
-    if (good_d.kept() < best.kept()) best = good_d;
+    if (good_d.cost() < best.cost()) best = good_d;
   }
   return best;
 }
@@ -247,8 +336,9 @@ std::string write_czml(const Trajectory& tr, const CzmlOptions& options, CzmlRep
       const Epoch from = epoch_plus_tu(tr.epoch, tr.t_tu[interval.first]);
       const Epoch to = epoch_plus_tu(tr.epoch, tr.t_tu[interval.last]);
       out += "{\"interval\":\"" + utc_text(from) + "/" + utc_text(to) +
-             "\",\"referenceFrame\":\"INERTIAL\",\"interpolationAlgorithm\":\"LAGRANGE\",\"interpolationDegree\":" +
-             std::to_string(d.degree) + ",\"epoch\":\"" + utc_text(start) + "\",\"cartesian\":[";
+             "\",\"referenceFrame\":\"INERTIAL\",\"interpolationAlgorithm\":\"" + (d.hermite ? "HERMITE" : "LAGRANGE") +
+             "\",\"interpolationDegree\":" + std::to_string(d.degree) + ",\"epoch\":\"" + utc_text(start) +
+             (d.hermite ? "\",\"cartesianVelocity\":[" : "\",\"cartesian\":[");
       for (std::size_t m = 0; m < interval.kept.size(); ++m) {
         const std::size_t i = interval.kept[m];
         if (m > 0) out += ',';
@@ -256,6 +346,12 @@ std::string write_czml(const Trajectory& tr, const CzmlOptions& options, CzmlRep
         for (int axis = 0; axis < 3; ++axis) {
           out += ',';
           append_number(out, rounded(tr.position(i, k)[axis] * kMetresPerRe, 1.0));
+        }
+        if (d.hermite) {
+          for (int axis = 0; axis < 3; ++axis) {
+            out += ',';
+            append_fixed(out, tr.velocity(i, k)[axis] * kMetresPerRe / units::time_unit_s, 4);
+          }
         }
       }
       out += "]}";

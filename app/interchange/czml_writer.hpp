@@ -3,18 +3,21 @@
 //   - "document": the clock over the run (UTC, as CZML wants; converted from TT with ERFA's
 //     leap seconds), looping, at 600 s of simulated time per second;
 //   - per satellite "SATk": its inertial position (referenceFrame INERTIAL, which Cesium takes as
-//     ICRF axes: the simulation's GCRF axes) as samples in metres at offsets in seconds from the
-//     epoch, interpolated by LAGRANGE; a point, a label and a path with a lead and a trail of
-//     one orbit of satellite 1, in the renderer's colour of that satellite (render/palette.hpp);
+//     ICRF axes: the simulation's GCRF axes) as samples in metres (and m/s) at offsets in seconds
+//     from the epoch, interpolated by LAGRANGE or HERMITE; a point, a label and a path with a lead
+//     and a trail of one orbit of satellite 1, in the renderer's colour of that satellite
+//     (render/palette.hpp);
 //   - per pair (1, k) "SAT1-SATk": a straight line between the two (its positions reference the
 //     satellites', so Cesium draws it from the same interpolants).
 // Downsampling: a satellite's position is three CZML intervals: the middle one keeps every s-th
 // run sample (reaching past the interval's ends, so that Cesium's window is centred everywhere in
-// it), the first and last s d samples keep every run sample. The Lagrange degree d in
-// {5, 7, ..., 15} and the largest stride s are chosen such that the interpolant Cesium builds (the
-// d + 1 kept samples around the time, chosen as Cesium's SampledProperty chooses them) is within
-// error_km of the run's position at every run sample; the pair (d, s) with the fewest kept samples
-// wins. Positions are written to 1 m and times to 1 ms (the check keeps 5 m of the bound for that).
+// it), the first and last ones keep every run sample. Two interpolations are tried: LAGRANGE
+// through positions (degree d in {5, 7, ..., 15}) and HERMITE through positions and velocities
+// (`cartesianVelocity`, degree d in {5, 7, ..., 15}, (d + 1) / 2 samples a window). For each the
+// largest stride s is found such that the interpolant Cesium builds (the samples around the time,
+// chosen as Cesium's SampledProperty chooses them) is within error_km of the run's position at
+// every run sample; the one with the smallest file wins. Positions are written to 1 m, velocities
+// to 0.1 mm/s and times to 1 ms (the check keeps 5 m of the bound for that).
 // The document's description states the bound.
 #include <string>
 

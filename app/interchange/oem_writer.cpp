@@ -150,7 +150,12 @@ std::string write_kvn(const Message& message) {
     throw std::invalid_argument("OEM version must be 2.0 or 1.0, got '" + message.version + "'");
   }
   if (message.segments.empty()) throw std::invalid_argument("an OEM needs at least one segment");
+  // About 140 bytes a sample line (a 24-character epoch and six round-trip numbers): reserved at
+  // once, so that a 56 MB message is not copied and faulted in again at each doubling.
+  std::size_t samples = 0;
+  for (const Segment& segment : message.segments) samples += segment.samples.size();
   std::string out;
+  out.reserve(4096 + 144 * samples);
   keyword(out, "CCSDS_OEM_VERS", message.version);
   comments(out, message.header_comments);
   keyword(out, "CREATION_DATE", message.creation_date);

@@ -12,6 +12,7 @@
       positions at a dozen times within --czml-error-km of the run's.
 """
 import argparse
+import json
 import os
 import pathlib
 import subprocess
@@ -101,18 +102,31 @@ def oem_checks(formflight, tmp):
     print(f"oem: {len(written)} written files and {len(examples)} examples pass the independent checker")
 
 
+def czml_algorithm(czml):
+    """The interpolation of SAT1's downsampled (middle) interval."""
+    packets = json.loads(czml.read_text())
+    position = next(p for p in packets if p["id"] == "SAT1")["position"]
+    return position[len(position) // 2]["interpolationAlgorithm"]
+
+
 def czml_checks(formflight, node, cesium, tmp):
-    scenario = tmp / "interop.toml"
-    scenario.write_text(SCENARIO.format(duration=400))
-    oem, czml = tmp / "c.oem", tmp / "c.czml"
-    run([formflight, "run", scenario, "--out", tmp / "c", "--quiet", "--oem", oem, "--czml", czml,
-         "--czml-error-km", "0.1"])
-    result = run([node, HERE / "czml_cesium.cjs", cesium, czml, oem, "0.1"])
-    print(result.stdout.strip())
-    # Designed to fail: the same comparison with a bound the downsampled file cannot meet.
-    tight = subprocess.run([node, HERE / "czml_cesium.cjs", cesium, czml, oem, "1e-7"], capture_output=True, text=True)
-    if tight.returncode == 0:
-        sys.exit("the Cesium comparison passes a 1e-7 km bound: it cannot see errors")
+    # At 0.5 tu per sample the positions and velocities of HERMITE keep the fewest numbers, at
+    # 0.05 tu the positions of LAGRANGE: Cesium interpolates each within the bound.
+    for sample, expected in (("0.5", "HERMITE"), ("0.05", "LAGRANGE")):
+        scenario = tmp / f"interop-{sample}.toml"
+        scenario.write_text(SCENARIO.format(duration=400).replace("sample_tu = 0.5", f"sample_tu = {sample}"))
+        oem, czml = tmp / f"c-{sample}.oem", tmp / f"c-{sample}.czml"
+        run([formflight, "run", scenario, "--out", tmp / f"c-{sample}", "--quiet", "--oem", oem, "--czml", czml,
+             "--czml-error-km", "0.1"])
+        if czml_algorithm(czml) != expected:
+            sys.exit(f"{czml}: {czml_algorithm(czml)} interpolation, expected {expected} at {sample} tu per sample")
+        result = run([node, HERE / "czml_cesium.cjs", cesium, czml, oem, "0.1"])
+        print(f"{expected}: {result.stdout.strip()}")
+        # Designed to fail: the same comparison with a bound the downsampled file cannot meet.
+        tight = subprocess.run([node, HERE / "czml_cesium.cjs", cesium, czml, oem, "1e-7"], capture_output=True,
+                               text=True)
+        if tight.returncode == 0:
+            sys.exit("the Cesium comparison passes a 1e-7 km bound: it cannot see errors")
 
 
 def main():
