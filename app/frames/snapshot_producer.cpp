@@ -123,9 +123,7 @@ void SnapshotProducer::run_lattice() {
   // same models as the forces (uniform rotation from the epoch angle, ERFA's Sun).
   const EarthRotation earth(setup_.gravity.epoch, true);
   const ChebyshevEphemeris sun(Body::sun, setup_.gravity.epoch);
-  // The theory of the parameters in force, recomputed when they change (here or by the schedule).
-  SnapshotTheory theory = snapshot_theory(sim_);
-  std::size_t scheduled_applied = sim_.scheduled_changes_applied();
+  TheoryTracker theory(sim_);
   for (long long k = 0;; ++k) {
     double t_tu = 0.0;
     long long q = 0, i = 0;
@@ -148,11 +146,7 @@ void SnapshotProducer::run_lattice() {
     }
     if (status == RunStatus::ok)
       for (const ParameterChange& change : changes) sim_.apply(change);
-    if (!changes.empty() || sim_.scheduled_changes_applied() != scheduled_applied) {
-      theory = snapshot_theory(sim_);
-      scheduled_applied = sim_.scheduled_changes_applied();
-    }
-    Snapshot s = simulation_snapshot(sim_, theory);
+    Snapshot s = simulation_snapshot(sim_, theory.update(sim_, !changes.empty()));
     s.final_state = status != RunStatus::ok;
     s.earth_angle_rad = earth.angle_rad(s.t_tu);
     s.sun_direction = sun.position(s.t_tu).normalized();

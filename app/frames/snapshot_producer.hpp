@@ -36,6 +36,26 @@ Snapshot simulation_snapshot(const Simulation& sim, const SnapshotTheory& theory
 // computed at the start and after each parameter change, not per snapshot.
 SnapshotTheory snapshot_theory(const Simulation& sim);
 
+// The theory of the parameters in force, for a producer thread: computed at the start, and again
+// after the producer applied a change or the schedule applied one inside advance_to.
+class TheoryTracker {
+ public:
+  explicit TheoryTracker(const Simulation& sim)
+      : theory_(snapshot_theory(sim)), scheduled_applied_(sim.scheduled_changes_applied()) {}
+  // applied: the producer applied a parameter change since the last call.
+  const SnapshotTheory& update(const Simulation& sim, bool applied) {
+    if (applied || sim.scheduled_changes_applied() != scheduled_applied_) {
+      theory_ = snapshot_theory(sim);
+      scheduled_applied_ = sim.scheduled_changes_applied();
+    }
+    return theory_;
+  }
+
+ private:
+  SnapshotTheory theory_;
+  std::size_t scheduled_applied_;
+};
+
 // A change and the lattice index it is applied at.
 struct ScheduledChange {
   long long index = 0;

@@ -78,9 +78,7 @@ void LiveProducer::run_frames() {
   double base_t = 0.0;
   long long base_q = 0;
   std::vector<Snapshot> trail;
-  // The theory of the parameters in force, recomputed when they change (by the user or the schedule).
-  theory_ = snapshot_theory(sim_);
-  std::size_t scheduled_applied = sim_.scheduled_changes_applied();
+  TheoryTracker theory(sim_);
   for (long long q = 0;; ++q) {
     const RunStatus status = sim_.advance_to(base_t + static_cast<double>(q - base_q) * dt);
     std::vector<LiveChange> changes;
@@ -93,11 +91,12 @@ void LiveProducer::run_frames() {
       for (auto it = first; it != end; ++it) changes.push_back(std::move(it->second));
       scheduled_.erase(first, end);
     }
+    bool applied = false;
     if (status == RunStatus::ok) {
       for (const LiveChange& change : changes) {
         if (change.parameters) {
           sim_.apply(*change.parameters);
-          theory_ = snapshot_theory(sim_);
+          applied = true;
         }
         if (change.time_scale && *change.time_scale != time_scale) {
           time_scale = *change.time_scale;
@@ -108,10 +107,7 @@ void LiveProducer::run_frames() {
         }
       }
     }
-    if (sim_.scheduled_changes_applied() != scheduled_applied) {
-      theory_ = snapshot_theory(sim_);
-      scheduled_applied = sim_.scheduled_changes_applied();
-    }
+    theory_ = theory.update(sim_, applied);
     LiveFrameSnapshots frame{q, std::move(trail), dressed(snapshot_of(time_scale))};
     trail.clear();
     {
