@@ -33,7 +33,7 @@ formflight_app_library(io LAYERS sim)
 formflight_app_library(interchange LAYERS sim render LIBRARIES PkgConfig::ERFA)
 formflight_app_library(scenario LAYERS sim interchange LIBRARIES PkgConfig::TOMLPLUSPLUS)
 target_compile_definitions(formflight_scenario PUBLIC FORMFLIGHT_DEFAULT_ASSET_DIR="${FORMFLIGHT_ASSET_DIR}")
-formflight_app_library(run LAYERS sim io interchange scenario)
+formflight_app_library(run LAYERS sim io interchange scenario LIBRARIES Threads::Threads)
 # The version that trajectory files name (only that file needs it: the others keep their cache keys).
 set_source_files_properties(run/trajectory_output.cpp PROPERTIES COMPILE_DEFINITIONS FORMFLIGHT_VERSION="${PROJECT_VERSION}")
 formflight_app_library(frames LAYERS sim render io scenario run LIBRARIES PkgConfig::FFMPEG Threads::Threads)

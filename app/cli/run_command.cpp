@@ -25,6 +25,7 @@
 #include "app/run/run_summary.hpp"
 #include "app/run/timeseries_csv.hpp"
 #include "app/run/trajectory_output.hpp"
+#include "app/run/trajectory_recorder.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/scenario/scenario_setup.hpp"
 #include "sim/diagnostics/run_statistics.hpp"
@@ -206,13 +207,9 @@ class RunOutputs {
       block_ = timeseries_header(n_);
     }
     if (options_.trajectory.any()) {
-      trajectory_.emplace();
-      trajectory_->epoch = in_.setup.gravity.epoch;
       const auto expected =
           static_cast<std::size_t>(std::min(in_.scenario.run.duration_tu / in_.scenario.run.sample_tu + 2.0, 1e8));
-      trajectory_->t_tu.reserve(expected);
-      trajectory_->r.reserve(expected * n_);
-      trajectory_->v.reserve(expected * n_);
+      trajectory_.emplace(options_.trajectory, in_.setup.gravity.epoch, expected, in_.out_dir);
     }
     wall_before_ = progress_.wall_s;
     last_checkpoint_ = std::chrono::steady_clock::now();
@@ -264,10 +261,9 @@ class RunOutputs {
     flush();
     csv_->sync();
     if (trajectory_) {
-      write_trajectory_files(
-          *trajectory_, options_.trajectory,
+      trajectory_->finish(
           trajectory_comments(scenario.title, sim_.forces().description(), thrust_law(in_.setup.thrust)),
-          scenario.title, in_.out_dir);
+          scenario.title);
     }
     write_file_atomically(in_.summary_path, summary_json(scenario, sim_, end, pair_summaries(stats_, in_.setup),
                                                          wall_s(), stats_.samples(), stats_.last_time_tu()));
@@ -290,7 +286,7 @@ class RunOutputs {
   RunProgress progress_;
   std::string block_;
   std::optional<ResumableFile> csv_;
-  std::optional<Trajectory> trajectory_;
+  std::optional<TrajectoryRecorder> trajectory_;
   std::chrono::steady_clock::time_point last_checkpoint_;
   double wall_before_ = 0.0;
   bool checkpoint_on_disk_ = false;

@@ -4,11 +4,14 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <stdexcept>
 #include <string_view>
+#include <thread>
 #include <utility>
 #include <vector>
 
+#include "app/interchange/czml_numbers.hpp"
 #include "app/interchange/trajectory_oem.hpp"
 #include "render/palette.hpp"
 #include "sim/ephemeris/epoch.hpp"
@@ -21,29 +24,8 @@ namespace {
 
 constexpr double kMetresPerRe = units::earth_radius_km * 1000.0;
 
-void append_number(std::string& out, double x) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
-  out.append(buffer, result.ptr);
-}
-
 // Rounded to the written resolution: 1 m for positions, 1 ms for times.
 double rounded(double x, double resolution) { return std::round(x / resolution) * resolution; }
-
-// x with at most `decimals` digits after the point, trailing zeros dropped ("-3241.8783", "12.5",
-// "0"): the shortest text of a value rounded to a decimal resolution, which the shortest
-// round-trip form of the rounded double is not ("-3241.8783000000003").
-void append_fixed(std::string& out, double x, int decimals) {
-  char buffer[48];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::fixed, decimals);
-  std::string_view text(buffer, static_cast<std::size_t>(result.ptr - buffer));
-  if (text.find('.') != std::string_view::npos) {
-    while (text.back() == '0') text.remove_suffix(1);
-    if (text.back() == '.') text.remove_suffix(1);
-  }
-  if (text == "-0") text = "0";
-  out.append(text);
-}
 
 void append_json_string(std::string& out, const std::string& text) {
   out += '"';
@@ -64,12 +46,21 @@ void append_json_string(std::string& out, const std::string& text) {
 
 std::string utc_text(const Epoch& tt) { return format_epoch_in(TimeScale::utc, tt, 6) + "Z"; }
 
+// The kept samples of an interval: from `first` every `stride`-th run sample, and `last` (which
+// need not fall on the stride), held as that rule rather than as a list: a list of every sample
+// of a 2.6-year run is 1.6 MB, and the stride search builds one per trial.
+struct KeptSamples {
+  std::size_t first = 0, last = 0, stride = 1;
+  std::size_t size() const { return (last - first) / stride + 1 + ((last - first) % stride != 0 ? 1 : 0); }
+  std::size_t operator[](std::size_t m) const { return std::min(first + m * stride, last); }
+};
+
 // One interval of a satellite's position: its run samples [first, last] (the interval's times)
 // and the samples kept to interpolate it, which reach past the interval so that Cesium's window
 // is centred everywhere inside it.
 struct PositionInterval {
   std::size_t first = 0, last = 0;
-  std::vector<std::size_t> kept;
+  KeptSamples kept;
 };
 
 // A satellite's position as Cesium will see it: LAGRANGE through positions or HERMITE through
@@ -92,18 +83,9 @@ struct Downsampled {
 };
 
 // Every stride-th sample from 0, and the last.
-std::vector<std::size_t> strided(std::size_t samples, std::size_t stride) {
-  std::vector<std::size_t> kept;
-  for (std::size_t i = 0; i < samples; i += stride) kept.push_back(i);
-  if (kept.back() != samples - 1) kept.push_back(samples - 1);
-  return kept;
-}
+KeptSamples strided(std::size_t samples, std::size_t stride) { return KeptSamples{0, samples - 1, stride}; }
 
-std::vector<std::size_t> every(std::size_t first, std::size_t last) {
-  std::vector<std::size_t> kept;
-  for (std::size_t i = first; i <= last; ++i) kept.push_back(i);
-  return kept;
-}
+KeptSamples every(std::size_t first, std::size_t last) { return KeptSamples{first, last, 1}; }
 
 // The largest distance (km) between the Lagrange interpolant of degree d through the kept
 // samples (Cesium's window: for a time after kept sample j, the d + 1 kept samples from
@@ -111,8 +93,8 @@ std::vector<std::size_t> every(std::size_t first, std::size_t last) {
 // lo..hi; it stops early once above `limit_km`. In an evenly strided window the weights of a
 // sample depend only on its offset from the window's first sample: they are computed once per
 // offset.
-double lagrange_error_km(const Trajectory& tr, std::size_t k, const std::vector<std::size_t>& kept, int degree,
-                         std::size_t lo, std::size_t hi, double limit_km) {
+double lagrange_error_km(const Trajectory& tr, std::size_t k, const KeptSamples& kept, int degree, std::size_t lo,
+                         std::size_t hi, double limit_km) {
   const std::size_t points = std::min<std::size_t>(static_cast<std::size_t>(degree) + 1, kept.size());
   const std::size_t stride = kept.size() > 1 ? kept[1] - kept[0] : 1;
   std::vector<std::vector<double>> cached(stride * points);
@@ -156,7 +138,7 @@ double lagrange_error_km(const Trajectory& tr, std::size_t k, const std::vector<
 // sum_a h_a(t) r_a + g_a(t) v_a with l_a the Lagrange basis of the window's times,
 // h_a = (1 - 2 l_a'(t_a) (t - t_a)) l_a^2 and g_a = (t - t_a) l_a^2; the weights of an evenly strided
 // window depend only on the offset from its first sample and are computed once per offset.
-double hermite_error_km(const Trajectory& tr, std::size_t k, const std::vector<std::size_t>& kept, std::size_t points,
+double hermite_error_km(const Trajectory& tr, std::size_t k, const KeptSamples& kept, std::size_t points,
                         std::size_t lo, std::size_t hi, double limit_km) {
   points = std::min(points, kept.size());
   const std::size_t stride = kept.size() > 1 ? kept[1] - kept[0] : 1;
@@ -269,6 +251,12 @@ Downsampled downsample(const Trajectory& tr, std::size_t k, double error_bound_k
       good_d = trial;
     }
     if (bad == 0) bad = std::max<std::size_t>(good + 1, tr.samples());
+    // The bisection looks for the largest stride below `bad` that fits; when no stride there could
+    // give a smaller file than the best so far, the answer cannot change and the search is skipped.
+    std::size_t least_cost = good_d.cost();
+    for (std::size_t stride = good + 1; stride < bad; ++stride)
+      least_cost = std::min(least_cost, intervals_for(tr.samples(), stride, hermite, degree).cost());
+    if (least_cost >= best.cost()) continue;
     while (bad - good > 1) {
       const std::size_t middle = good + (bad - good) / 2;
       if (fits(middle, trial)) {
@@ -288,6 +276,84 @@ void append_rgba(std::string& out, const render::Rgb8& c, int alpha) {
          std::to_string(alpha) + "]}";
 }
 
+// Satellite k's packet: its label, point, path and downsampled position.
+std::string satellite_packet(const Trajectory& tr, std::size_t k, const Downsampled& d, const std::string& interval,
+                             const Epoch& start, double orbit_s) {
+  std::string out;
+  out.reserve(1024 + 12 * d.cost());
+  const std::string name = satellite_object_name(k);
+  const render::Rgb8 colour = render::satellite_colour(k);
+  out += ",\n{\"id\":\"" + name + "\",\"name\":\"" + name + "\",\"availability\":\"" + interval + "\",";
+  out += "\"label\":{\"text\":\"" + name +
+         "\",\"font\":\"12pt sans-serif\",\"horizontalOrigin\":\"LEFT\","
+         "\"pixelOffset\":{\"cartesian2\":[8,0]},\"fillColor\":";
+  append_rgba(out, colour, 255);
+  out += "},\"point\":{\"pixelSize\":6,\"color\":";
+  append_rgba(out, colour, 255);
+  out += "},\"path\":{\"width\":1,\"resolution\":60,\"leadTime\":";
+  czml::append_shortest(out, orbit_s);
+  out += ",\"trailTime\":";
+  czml::append_shortest(out, orbit_s);
+  out += ",\"material\":{\"solidColor\":{\"color\":";
+  append_rgba(out, colour, 255);
+  out += "}}},\"position\":[";
+  for (std::size_t n = 0; n < d.intervals.size(); ++n) {
+    const PositionInterval& interval = d.intervals[n];
+    if (n > 0) out += ',';
+    const Epoch from = epoch_plus_tu(tr.epoch, tr.t_tu[interval.first]);
+    const Epoch to = epoch_plus_tu(tr.epoch, tr.t_tu[interval.last]);
+    out += "{\"interval\":\"" + utc_text(from) + "/" + utc_text(to) +
+           "\",\"referenceFrame\":\"INERTIAL\",\"interpolationAlgorithm\":\"" + (d.hermite ? "HERMITE" : "LAGRANGE") +
+           "\",\"interpolationDegree\":" + std::to_string(d.degree) + ",\"epoch\":\"" + utc_text(start) +
+           (d.hermite ? "\",\"cartesianVelocity\":[" : "\",\"cartesian\":[");
+    for (std::size_t m = 0; m < interval.kept.size(); ++m) {
+      const std::size_t i = interval.kept[m];
+      if (m > 0) out += ',';
+      czml::append_shortest(out, rounded((tr.t_tu[i] - tr.t_tu.front()) * units::time_unit_s, 1e-3));
+      for (int axis = 0; axis < 3; ++axis) {
+        out += ',';
+        czml::append_metres(out, rounded(tr.position(i, k)[axis] * kMetresPerRe, 1.0));
+      }
+      if (d.hermite) {
+        for (int axis = 0; axis < 3; ++axis) {
+          out += ',';
+          czml::append_fixed4(out, tr.velocity(i, k)[axis] * kMetresPerRe / units::time_unit_s);
+        }
+      }
+    }
+    out += "]}";
+  }
+  out += "]}";
+  return out;
+}
+
+// The satellites' downsampling and packets, each satellite on its own thread up to the machine's
+// cores: they are independent and read the trajectory only, so the bytes do not depend on the
+// thread count.
+void make_packets(const Trajectory& tr, double error_bound_km, const std::string& interval, const Epoch& start,
+                  double orbit_s, std::vector<Downsampled>& plans, std::vector<std::string>& packets) {
+  plans.resize(tr.satellites);
+  packets.resize(tr.satellites);
+  const std::size_t threads = std::min<std::size_t>(tr.satellites, std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::exception_ptr> failures(threads);
+  const auto work = [&](std::size_t from) {
+    try {
+      for (std::size_t k = from; k < tr.satellites; k += threads) {
+        plans[k] = downsample(tr, k, error_bound_km);
+        packets[k] = satellite_packet(tr, k, plans[k], interval, start, orbit_s);
+      }
+    } catch (...) {
+      failures[from] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> helpers;
+  for (std::size_t t = 1; t < threads; ++t) helpers.emplace_back(work, t);
+  work(0);
+  for (std::thread& helper : helpers) helper.join();
+  for (const std::exception_ptr& failure : failures)
+    if (failure) std::rethrow_exception(failure);
+}
+
 }  // namespace
 
 std::string write_czml(const Trajectory& tr, const CzmlOptions& options, CzmlReport* report) {
@@ -302,8 +368,15 @@ std::string write_czml(const Trajectory& tr, const CzmlOptions& options, CzmlRep
   const double orbit_s =
       inverse_a > 0.0 ? units::two_pi * std::pow(1.0 / inverse_a, 1.5) * units::time_unit_s : 86400.0;
 
+  std::vector<Downsampled> plans;
+  std::vector<std::string> packets;
+  make_packets(tr, options.error_km, interval, start, orbit_s, plans, packets);
+  std::size_t bytes = 0;
+  for (const std::string& packet : packets) bytes += packet.size();
   CzmlReport totals;
-  std::string out = "[\n{\"id\":\"document\",\"name\":";
+  std::string out;
+  out.reserve(4096 + 512 * tr.satellites + bytes);
+  out += "[\n{\"id\":\"document\",\"name\":";
   append_json_string(out, options.title);
   out += ",\"version\":\"1.0\",\"description\":";
   append_json_string(out, "formflight trajectory; positions within " + std::to_string(options.error_km) +
@@ -311,52 +384,9 @@ std::string write_czml(const Trajectory& tr, const CzmlOptions& options, CzmlRep
   out += ",\"clock\":{\"interval\":\"" + interval + "\",\"currentTime\":\"" + utc_text(start) +
          "\",\"multiplier\":600,\"range\":\"LOOP_STOP\",\"step\":\"SYSTEM_CLOCK_MULTIPLIER\"}}";
   for (std::size_t k = 0; k < tr.satellites; ++k) {
-    const Downsampled d = downsample(tr, k, options.error_km);
-    totals.samples_kept += d.kept();
-    totals.worst_error_km = std::max(totals.worst_error_km, d.worst_km);
-    const std::string name = satellite_object_name(k);
-    const render::Rgb8 colour = render::satellite_colour(k);
-    out += ",\n{\"id\":\"" + name + "\",\"name\":\"" + name + "\",\"availability\":\"" + interval + "\",";
-    out += "\"label\":{\"text\":\"" + name +
-           "\",\"font\":\"12pt sans-serif\",\"horizontalOrigin\":\"LEFT\","
-           "\"pixelOffset\":{\"cartesian2\":[8,0]},\"fillColor\":";
-    append_rgba(out, colour, 255);
-    out += "},\"point\":{\"pixelSize\":6,\"color\":";
-    append_rgba(out, colour, 255);
-    out += "},\"path\":{\"width\":1,\"resolution\":60,\"leadTime\":";
-    append_number(out, orbit_s);
-    out += ",\"trailTime\":";
-    append_number(out, orbit_s);
-    out += ",\"material\":{\"solidColor\":{\"color\":";
-    append_rgba(out, colour, 255);
-    out += "}}},\"position\":[";
-    for (std::size_t n = 0; n < d.intervals.size(); ++n) {
-      const PositionInterval& interval = d.intervals[n];
-      if (n > 0) out += ',';
-      const Epoch from = epoch_plus_tu(tr.epoch, tr.t_tu[interval.first]);
-      const Epoch to = epoch_plus_tu(tr.epoch, tr.t_tu[interval.last]);
-      out += "{\"interval\":\"" + utc_text(from) + "/" + utc_text(to) +
-             "\",\"referenceFrame\":\"INERTIAL\",\"interpolationAlgorithm\":\"" + (d.hermite ? "HERMITE" : "LAGRANGE") +
-             "\",\"interpolationDegree\":" + std::to_string(d.degree) + ",\"epoch\":\"" + utc_text(start) +
-             (d.hermite ? "\",\"cartesianVelocity\":[" : "\",\"cartesian\":[");
-      for (std::size_t m = 0; m < interval.kept.size(); ++m) {
-        const std::size_t i = interval.kept[m];
-        if (m > 0) out += ',';
-        append_number(out, rounded((tr.t_tu[i] - tr.t_tu.front()) * units::time_unit_s, 1e-3));
-        for (int axis = 0; axis < 3; ++axis) {
-          out += ',';
-          append_number(out, rounded(tr.position(i, k)[axis] * kMetresPerRe, 1.0));
-        }
-        if (d.hermite) {
-          for (int axis = 0; axis < 3; ++axis) {
-            out += ',';
-            append_fixed(out, tr.velocity(i, k)[axis] * kMetresPerRe / units::time_unit_s, 4);
-          }
-        }
-      }
-      out += "]}";
-    }
-    out += "]}";
+    totals.samples_kept += plans[k].kept();
+    totals.worst_error_km = std::max(totals.worst_error_km, plans[k].worst_km);
+    out += packets[k];
   }
   for (std::size_t k = 1; k < tr.satellites; ++k) {
     const std::string a = satellite_object_name(0);

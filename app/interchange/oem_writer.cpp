@@ -107,7 +107,23 @@ std::string epoch_text(const Epoch& epoch, TimeScale scale) {
   return scale == TimeScale::tt ? tt_text(epoch) : format_epoch_in(scale, epoch, kEpochDecimals);
 }
 
-void write_segment(std::string& out, const Segment& s) {
+}  // namespace
+
+void append_sample_line(std::string& out, const Sample& sample, TimeScale scale) {
+  out += epoch_text(sample.epoch, scale);
+  for (int i = 0; i < 3; ++i) {
+    out += ' ';
+    append_double(out, sample.r_km[i]);
+  }
+  for (int i = 0; i < 3; ++i) {
+    out += ' ';
+    append_double(out, sample.v_kmps[i]);
+  }
+  out += '\n';
+}
+
+std::string kvn_segment_meta(const Segment& s) {
+  std::string out;
   if (s.object_name.empty()) throw std::invalid_argument("OEM segment without OBJECT_NAME");
   if (s.samples.empty()) throw std::invalid_argument("OEM segment " + s.object_name + " has no samples");
   out += "\nMETA_START\n";
@@ -127,40 +143,33 @@ void write_segment(std::string& out, const Segment& s) {
   }
   out += "META_STOP\n\n";
   comments(out, s.data_comments);
-  for (const Sample& sample : s.samples) append_sample_line(out, sample, s.time_system);
+  return out;
 }
 
-}  // namespace
-
-void append_sample_line(std::string& out, const Sample& sample, TimeScale scale) {
-  out += epoch_text(sample.epoch, scale);
-  for (int i = 0; i < 3; ++i) {
-    out += ' ';
-    append_double(out, sample.r_km[i]);
-  }
-  for (int i = 0; i < 3; ++i) {
-    out += ' ';
-    append_double(out, sample.v_kmps[i]);
-  }
-  out += '\n';
-}
-
-std::string write_kvn(const Message& message) {
+std::string kvn_header(const Message& message) {
   if (message.version != "2.0" && message.version != "1.0") {
     throw std::invalid_argument("OEM version must be 2.0 or 1.0, got '" + message.version + "'");
   }
   if (message.segments.empty()) throw std::invalid_argument("an OEM needs at least one segment");
-  // About 140 bytes a sample line (a 24-character epoch and six round-trip numbers): reserved at
-  // once, so that a 56 MB message is not copied and faulted in again at each doubling.
-  std::size_t samples = 0;
-  for (const Segment& segment : message.segments) samples += segment.samples.size();
   std::string out;
-  out.reserve(4096 + 144 * samples);
   keyword(out, "CCSDS_OEM_VERS", message.version);
   comments(out, message.header_comments);
   keyword(out, "CREATION_DATE", message.creation_date);
   keyword(out, "ORIGINATOR", message.originator);
-  for (const Segment& segment : message.segments) write_segment(out, segment);
+  return out;
+}
+
+std::string write_kvn(const Message& message) {
+  std::string out = kvn_header(message);
+  // About 140 bytes a sample line (a 24-character epoch and six round-trip numbers): reserved at
+  // once, so that a 56 MB message is not copied and faulted in again at each doubling.
+  std::size_t samples = 0;
+  for (const Segment& segment : message.segments) samples += segment.samples.size();
+  out.reserve(4096 + 144 * samples);
+  for (const Segment& segment : message.segments) {
+    out += kvn_segment_meta(segment);
+    for (const Sample& sample : segment.samples) append_sample_line(out, sample, segment.time_system);
+  }
   return out;
 }
 

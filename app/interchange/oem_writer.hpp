@@ -22,7 +22,11 @@ inline constexpr int kEpochDecimals = 6;
 // samples, a version other than "2.0" and "1.0", an empty OBJECT_NAME, a value with a line break).
 std::string write_kvn(const Message& message);
 
-// Appends one sample line as write_kvn writes it (for writers that stream the data lines).
+// The pieces of write_kvn, for writers that format the data lines as the samples arrive: the
+// message is kvn_header, then for each segment kvn_segment_meta and its sample lines, each as
+// append_sample_line writes it. The same exceptions as write_kvn.
+std::string kvn_header(const Message& message);
+std::string kvn_segment_meta(const Segment& segment);
 void append_sample_line(std::string& out, const Sample& sample, TimeScale scale);
 
 }  // namespace ff::oem

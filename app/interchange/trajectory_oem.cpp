@@ -35,23 +35,6 @@ std::string ref_frame(OemFrame frame, const std::string& version) {
   return "?";
 }
 
-oem::Sample sample_in(OemFrame frame, const Trajectory& tr, std::size_t i, std::size_t k) {
-  const Vec3& r = tr.position(i, k);
-  const Vec3& v = tr.velocity(i, k);
-  StateVector x{r, v};
-  if (frame == OemFrame::eme2000) {
-    x = StateVector{dcm_eme2000_gcrf() * r, dcm_eme2000_gcrf() * v};
-  } else if (frame == OemFrame::itrf) {
-    x = inertial_to_earth_fixed(x, earth_rotation_angle_rad(epoch_plus_tu(tr.epoch, tr.t_tu[i])),
-                                units::earth_rotation_rad_tu);
-  }
-  oem::Sample s;
-  s.epoch = epoch_plus_tu(tr.epoch, tr.t_tu[i]);
-  s.r_km = x.r * units::earth_radius_km;
-  s.v_kmps = x.v * units::velocity_unit_kmps;
-  return s;
-}
-
 }  // namespace
 
 const char* oem_frame_name(OemFrame frame) {
@@ -65,23 +48,33 @@ const char* oem_frame_name(OemFrame frame) {
 
 std::string satellite_object_name(std::size_t k) { return "SAT" + std::to_string(k + 1); }
 
-oem::Message trajectory_oem(const Trajectory& tr, const OemExportOptions& options) {
-  if (tr.samples() == 0 || tr.satellites == 0) throw std::invalid_argument("the run kept no trajectory samples");
+oem::Sample trajectory_sample(OemFrame frame, const Epoch& epoch, double t_tu, const Vec3& r, const Vec3& v) {
+  StateVector x{r, v};
+  const Epoch at = epoch_plus_tu(epoch, t_tu);
+  if (frame == OemFrame::eme2000) {
+    x = StateVector{dcm_eme2000_gcrf() * r, dcm_eme2000_gcrf() * v};
+  } else if (frame == OemFrame::itrf) {
+    x = inertial_to_earth_fixed(x, earth_rotation_angle_rad(at), units::earth_rotation_rad_tu);
+  }
+  oem::Sample s;
+  s.epoch = at;
+  s.r_km = x.r * units::earth_radius_km;
+  s.v_kmps = x.v * units::velocity_unit_kmps;
+  return s;
+}
+
+oem::Message trajectory_oem_without_samples(std::size_t satellites, const OemExportOptions& options) {
   oem::Message m;
   m.version = options.version;
   m.header_comments = options.comments;
   m.creation_date = options.creation_date;
   m.originator = "formflight";
-  for (std::size_t k = 0; k < tr.satellites; ++k) {
+  for (std::size_t k = 0; k < satellites; ++k) {
     oem::Segment s;
     s.object_name = satellite_object_name(k);
     s.object_id = "FORMFLIGHT-" + std::to_string(k + 1);
     s.ref_frame = ref_frame(options.frame, options.version);
     s.time_system = TimeScale::tt;
-    s.samples.reserve(tr.samples());
-    for (std::size_t i = 0; i < tr.samples(); ++i) s.samples.push_back(sample_in(options.frame, tr, i, k));
-    s.start_time = s.samples.front().epoch;
-    s.stop_time = s.samples.back().epoch;
     if (options.frame == OemFrame::gcrf && options.version == "1.0") {
       s.comments.push_back("ICRF axes centred at the Earth: the GCRF, the simulation's inertial frame");
     } else if (options.frame == OemFrame::itrf) {
@@ -90,17 +83,35 @@ oem::Message trajectory_oem(const Trajectory& tr, const OemExportOptions& option
           "rotation angle of each date (UT1 = TT - 69.184 s), velocities with n_E = 7.292115e-5 rad/s;");
       s.comments.push_back("no precession, nutation or polar motion, so not a realisation of the ITRS");
     }
-    s.interpolation = oem::Interpolation::hermite;
-    double estimate = 0.0;
-    for (int degree = kMinDegree; degree <= kMaxDegree; degree += 2) {
-      s.interpolation_degree = degree;
-      estimate = oem::hermite_error_estimate_km(s, degree);
-      if (estimate <= kTargetErrorKm) break;
-    }
-    s.comments.push_back("HERMITE degree " + std::to_string(s.interpolation_degree) +
-                         ": estimated interpolation error " + error_text(estimate) + " (against degree " +
-                         std::to_string(s.interpolation_degree + 4) + ")");
     m.segments.push_back(std::move(s));
+  }
+  return m;
+}
+
+void finish_trajectory_segment(oem::Segment& s) {
+  if (s.samples.empty()) throw std::invalid_argument("the run kept no trajectory samples");
+  s.start_time = s.samples.front().epoch;
+  s.stop_time = s.samples.back().epoch;
+  s.interpolation = oem::Interpolation::hermite;
+  double estimate = 0.0;
+  for (int degree = kMinDegree; degree <= kMaxDegree; degree += 2) {
+    s.interpolation_degree = degree;
+    estimate = oem::hermite_error_estimate_km(s, degree);
+    if (estimate <= kTargetErrorKm) break;
+  }
+  s.comments.push_back("HERMITE degree " + std::to_string(s.interpolation_degree) + ": estimated interpolation error " +
+                       error_text(estimate) + " (against degree " + std::to_string(s.interpolation_degree + 4) + ")");
+}
+
+oem::Message trajectory_oem(const Trajectory& tr, const OemExportOptions& options) {
+  if (tr.samples() == 0 || tr.satellites == 0) throw std::invalid_argument("the run kept no trajectory samples");
+  oem::Message m = trajectory_oem_without_samples(tr.satellites, options);
+  for (std::size_t k = 0; k < tr.satellites; ++k) {
+    oem::Segment& s = m.segments[k];
+    s.samples.reserve(tr.samples());
+    for (std::size_t i = 0; i < tr.samples(); ++i)
+      s.samples.push_back(trajectory_sample(options.frame, tr.epoch, tr.t_tu[i], tr.position(i, k), tr.velocity(i, k)));
+    finish_trajectory_segment(s);
   }
   return m;
 }

@@ -34,6 +34,14 @@ struct OemExportOptions {
 // Throws std::invalid_argument for an empty trajectory or a bad version.
 oem::Message trajectory_oem(const Trajectory& trajectory, const OemExportOptions& options);
 
+// The steps of trajectory_oem, for writers that take the samples as a run makes them: the message
+// with each segment's fixed metadata and no samples; the sample of a state (R_E, R_E / tu, at
+// t_tu from the epoch) in the frame; and a segment completed once its samples are in
+// (START/STOP_TIME, the interpolation and its comment; throws std::invalid_argument when empty).
+oem::Message trajectory_oem_without_samples(std::size_t satellites, const OemExportOptions& options);
+oem::Sample trajectory_sample(OemFrame frame, const Epoch& epoch, double t_tu, const Vec3& r, const Vec3& v);
+void finish_trajectory_segment(oem::Segment& segment);
+
 // "GCRF", "EME2000", "ITRF" (the --oem-frame names).
 const char* oem_frame_name(OemFrame frame);
 

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -39,6 +40,47 @@ void AtomicFile::write(std::string_view bytes) {
   if (!file_) fail("file already closed");
   if (bytes.empty()) return;
   if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) fail(errno_text());
+}
+
+void AtomicFile::append_copy(const SpillFile& spill) {
+  if (!file_) fail("file already closed");
+  if (std::fflush(file_) != 0) fail(errno_text());
+  const int out = ::fileno(file_);
+  off_t from = 0;
+  const auto total = static_cast<off_t>(spill.size_bytes());
+  bool kernel_copy = true;
+  std::string buffer;
+  while (from < total) {
+    const auto left = static_cast<std::size_t>(total - from);
+    if (kernel_copy) {
+      const ssize_t n = ::copy_file_range(spill.fd(), &from, out, nullptr, left, 0);
+      if (n > 0) continue;
+      if (n < 0 && errno == EINTR) continue;
+      // Across file systems, or where the kernel has no copy: the same bytes through memory.
+      if (n < 0 && (errno == EXDEV || errno == EINVAL || errno == ENOSYS || errno == EOPNOTSUPP)) {
+        kernel_copy = false;
+        continue;
+      }
+      fail(n < 0 ? errno_text() : "the spill file ended early");
+    }
+    buffer.resize(std::min<std::size_t>(left, 1 << 20));
+    const ssize_t got = ::pread(spill.fd(), buffer.data(), buffer.size(), from);
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) fail(got < 0 ? errno_text() : "the spill file ended early");
+    for (ssize_t done = 0; done < got;) {
+      const ssize_t put = ::write(out, buffer.data() + done, static_cast<std::size_t>(got - done));
+      if (put < 0 && errno == EINTR) continue;
+      if (put <= 0) fail(put < 0 ? errno_text() : "short write");
+      done += put;
+    }
+    from += got;
+  }
+}
+
+void AtomicFile::sync() {
+  if (!file_) fail("file already closed");
+  if (std::fflush(file_) != 0) fail(errno_text());
+  if (::fsync(::fileno(file_)) != 0) fail(errno_text());
 }
 
 void AtomicFile::commit() {

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "app/io/io_error.hpp"
+#include "app/io/spill_file.hpp"
 
 namespace ff {
 
@@ -20,6 +21,11 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   void write(std::string_view bytes);
+  // Appends a spill file's bytes, copied by the kernel where the file system can.
+  void append_copy(const SpillFile& spill);
+  // Flushes and fsyncs without renaming: the slow part of commit, for a writer that must wait for
+  // other files before this one may appear.
+  void sync();
   // Flushes, fsyncs, closes and renames onto the final path (then fsyncs the folder).
   void commit();
   const std::filesystem::path& path() const { return final_path_; }

@@ -32,12 +32,6 @@ void wrap(std::vector<std::string>& lines, const std::string& label, const std::
   lines.push_back(line);
 }
 
-OemFrame frame_of(const std::string& name) {
-  if (name == "EME2000") return OemFrame::eme2000;
-  if (name == "ITRF") return OemFrame::itrf;
-  return OemFrame::gcrf;
-}
-
 void check_folder(const std::string& option, const std::string& path) {
   if (path.empty()) return;
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
@@ -48,6 +42,12 @@ void check_folder(const std::string& option, const std::string& path) {
 }
 
 }  // namespace
+
+OemFrame oem_frame_named(const std::string& name) {
+  if (name == "EME2000") return OemFrame::eme2000;
+  if (name == "ITRF") return OemFrame::itrf;
+  return OemFrame::gcrf;
+}
 
 void check_trajectory_outputs(const TrajectoryOutputOptions& o) {
   check_folder("--oem", o.oem_path);
@@ -103,7 +103,7 @@ std::vector<std::filesystem::path> write_trajectory_files(const Trajectory& traj
     written.push_back(path);
   }
   if (!o.oem_path.empty()) {
-    oem.frame = frame_of(o.oem_frame);
+    oem.frame = oem_frame_named(o.oem_frame);
     oem.version = o.oem_version;
     write_file_atomically(o.oem_path, oem::write_kvn(trajectory_oem(trajectory, oem)));
     written.emplace_back(o.oem_path);

@@ -32,6 +32,9 @@ struct TrajectoryOutputOptions {
   bool any() const { return !oem_path.empty() || !czml_path.empty() || keep; }
 };
 
+// The frame of an --oem-frame name (GCRF, EME2000, ITRF).
+OemFrame oem_frame_named(const std::string& name);
+
 // Throws std::invalid_argument naming the option when an output's folder does not exist, or for a
 // bad SOURCE_DATE_EPOCH (checked before a long run, not after).
 void check_trajectory_outputs(const TrajectoryOutputOptions& options);
@@ -43,7 +46,8 @@ std::string thrust_law(const ThrustConfig& thrust);
 std::vector<std::string> trajectory_comments(const std::string& title, const std::string& model,
                                              const std::string& thrust_law);
 
-// Writes the files asked for (the kept OEM into keep_dir). Throws IoError, std::invalid_argument
+// Writes the files asked for (the kept OEM into keep_dir) from a whole trajectory, as `formflight
+// export` does; a run makes the same files as it goes (trajectory_recorder.hpp). Throws IoError, std::invalid_argument
 // (SOURCE_DATE_EPOCH). Returns the paths written.
 std::vector<std::filesystem::path> write_trajectory_files(const Trajectory& trajectory,
                                                           const TrajectoryOutputOptions& options,
