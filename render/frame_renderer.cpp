@@ -15,10 +15,11 @@
 #include "render/marker_batch.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/orbit_camera.hpp"
+#include "render/orbit_ring.hpp"
+#include "render/orbit_trail.hpp"
 #include "render/palette.hpp"
 #include "render/shader_program.hpp"
 #include "render/text_renderer.hpp"
-#include "render/trail_buffer.hpp"
 #include "sim/units.hpp"
 
 namespace ff::render {
@@ -138,6 +139,64 @@ struct FrameRenderer::Impl {
     gl.Disable(GL_CULL_FACE);
   }
 
+  // A trail as its Hermite segments, each cut into pieces of at most kTrailPiecePx on screen (a
+  // 2-degree segment spans the whole view in the formation camera), so that it reads as a curve.
+  void add_trail(const OrbitTrail& trail, const Rgb8& rgb, const glm::mat4& vp) {
+    constexpr float kTrailPiecePx = 6.0f;
+    constexpr int kMaxPieces = 64;
+    const auto& vertices = trail.vertices();
+    const auto colour_at = [&](double t) {
+      return to_colour(rgb, trail_opacity * static_cast<float>(trail.freshness(t)));
+    };
+    const auto pixel_of = [&](const glm::vec3& p, glm::vec2& out) {
+      const glm::vec4 c = vp * glm::vec4(p, 1.0f);
+      if (c.w <= 0.0f) return false;
+      out = glm::vec2(c.x / c.w, c.y / c.w) * 0.5f * size_of(view);
+      return true;
+    };
+    for (std::size_t i = 1; i < vertices.size(); ++i) {
+      const glm::vec3 a = camera->relative(vertices[i - 1].r), b = camera->relative(vertices[i].r);
+      glm::vec2 pa, pb;
+      int pieces = kMaxPieces;  // a segment reaching behind the camera: the finest cut
+      if (pixel_of(a, pa) && pixel_of(b, pb))
+        pieces = std::clamp(static_cast<int>(std::ceil(glm::length(pb - pa) / kTrailPiecePx)), 1, kMaxPieces);
+      glm::vec3 from = a;
+      Colour from_colour = colour_at(vertices[i - 1].t_tu);
+      for (int j = 1; j <= pieces; ++j) {
+        const double s = static_cast<double>(j) / pieces;
+        const glm::vec3 to = j == pieces ? b : camera->relative(trail.point_between(i - 1, s));
+        const Colour next_colour = colour_at(trail.time_between(i - 1, s));
+        lines_3d.add_segment(from, from_colour, to, next_colour);
+        from = to;
+        from_colour = next_colour;
+      }
+    }
+  }
+
+  // Whether this frame shows the rings: automatic looks at the simulated time the frame spans,
+  // from the previous frame drawn at another time (before the first, from the time the trails
+  // start), so that drawing the same frame again gives the same picture.
+  bool rings_shown() {
+    if (!last_drawn_t_tu || current.t_tu != *last_drawn_t_tu) {
+      frame_span_tu = last_drawn_t_tu ? current.t_tu - *last_drawn_t_tu : current.t_tu - first_pushed_t_tu;
+      last_drawn_t_tu = current.t_tu;
+    }
+    if (settings.orbit_rings != OrbitRings::automatic) return settings.orbit_rings == OrbitRings::on;
+    const double a = 1.0 / std::max(2.0 / current.r[0].norm() - current.v[0].squaredNorm(), 1e-12);
+    return frame_span_tu > kOrbitRingsFrameFraction * units::two_pi * std::pow(a, 1.5);
+  }
+
+  void add_orbit_ring(const Vec3& r, const Vec3& v, const Rgb8& rgb) {
+    constexpr float kBaseOpacity = 0.22f;
+    const std::vector<Vec3> ring = osculating_ring(r, v);
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const std::size_t j = (i + 1) % ring.size();
+      const double f0 = static_cast<double>(i) / ring.size(), f1 = static_cast<double>(i + 1) / ring.size();
+      lines_3d.add_segment(camera->relative(ring[i]), to_colour(rgb, ring_opacity(f0, kBaseOpacity, trail_opacity)),
+                           camera->relative(ring[j]), to_colour(rgb, ring_opacity(f1, kBaseOpacity, trail_opacity)));
+    }
+  }
+
   void draw_3d() {
     gl.Viewport(view.x, view.gl_y(target.height()), view.width, view.height);
     const glm::mat4 vp = camera->view_projection();
@@ -150,15 +209,10 @@ struct FrameRenderer::Impl {
     // Trails and markers are tested against the Earth but do not hide one another.
     gl.DepthMask(GL_FALSE);
     lines_3d.clear();
-    for (std::size_t k = 0; k < trails_3d.size(); ++k) {
-      const auto& samples = trails_3d[k].samples();
-      const Rgb8 rgb = satellite_colour(k);
-      for (std::size_t i = 1; i < samples.size(); ++i)
-        lines_3d.add_segment(camera->relative(samples[i - 1].p),
-                             to_colour(rgb, trail_opacity * static_cast<float>(trails_3d[k].freshness(samples[i - 1]))),
-                             camera->relative(samples[i].p),
-                             to_colour(rgb, trail_opacity * static_cast<float>(trails_3d[k].freshness(samples[i]))));
-    }
+    if (rings_shown())
+      for (std::size_t k = 0; k < current.r.size(); ++k)
+        add_orbit_ring(current.r[k], current.v[k], satellite_colour(k));
+    for (std::size_t k = 0; k < trails_3d.size(); ++k) add_trail(trails_3d[k], satellite_colour(k), vp);
     lines_3d.draw(line_program, vp, size_of(view), style.trail_px);
     markers_3d.clear();
     for (std::size_t k = 0; k < current.r.size(); ++k)
@@ -213,7 +267,7 @@ struct FrameRenderer::Impl {
   EarthMesh earth_mesh;
   EarthTexture earth_texture;
   TextRenderer text;
-  std::vector<TrailBuffer> trails_3d;
+  std::vector<OrbitTrail> trails_3d;
   LineBatch lines_3d;
   MarkerBatch markers_3d;
   LabelBatch backgrounds;
@@ -224,6 +278,9 @@ struct FrameRenderer::Impl {
   PixelRect view, panel;
   Snapshot current;
   bool has_snapshot = false;
+  double first_pushed_t_tu = 0.0;         // since the trails last restarted
+  std::optional<double> last_drawn_t_tu;  // the time of the last frame drawn
+  double frame_span_tu = 0.0;             // and the time it spanned
   std::optional<OrbitCamera> camera;
   std::vector<std::string> warnings;
 };
@@ -256,10 +313,14 @@ void FrameRenderer::push(const Snapshot& snapshot) {
                                 std::to_string(snapshot.pairs.size()) + " pair diagnostics (expected " +
                                 std::to_string(n - 1) + ")");
   Impl& m = *impl_;
+  if (!m.has_snapshot || snapshot.t_tu < m.current.t_tu) {
+    m.first_pushed_t_tu = snapshot.t_tu;
+    m.last_drawn_t_tu.reset();
+  }
   m.current = snapshot;
   m.has_snapshot = true;
-  if (m.trails_3d.size() != n) m.trails_3d.assign(n, TrailBuffer(m.settings.trail_length_tu));
-  for (std::size_t k = 0; k < n; ++k) m.trails_3d[k].push(snapshot.t_tu, snapshot.r[k]);
+  if (m.trails_3d.size() != n) m.trails_3d.assign(n, OrbitTrail(m.settings.trail_length_tu));
+  for (std::size_t k = 0; k < n; ++k) m.trails_3d[k].push(snapshot.t_tu, snapshot.r[k], snapshot.v[k]);
   m.hill.push(snapshot);
   m.hill.layout(m.panel, m.style, m.text.line_height_px() + m.style.pad_px);
   m.update_camera();

@@ -1,6 +1,8 @@
 #pragma once
 // What a frame shows and where the renderer finds its files.
 #include <filesystem>
+#include <optional>
+#include <string_view>
 
 namespace ff::render {
 
@@ -14,6 +16,14 @@ enum class HillCentre { satellite1, barycentre };
 // formation: the camera orbits the Hill centre (satellite 1 or the barycentre) in its local
 // frame and keeps the formation in view; earth: the camera orbits the Earth's centre.
 enum class CameraTarget { formation, earth };
+// Each satellite's osculating orbit as a ring (render/orbit_ring.hpp). automatic: shown when the
+// simulated time between two frames is more than kOrbitRingsFrameFraction of an orbit, where a
+// trail alone is loops or an arc too short to show the orbit; on, off: always, never.
+enum class OrbitRings { automatic, on, off };
+inline constexpr double kOrbitRingsFrameFraction = 0.05;
+// "auto", "on", "off" (the option and replay words), and back; nullopt for another word.
+const char* orbit_rings_name(OrbitRings rings);
+std::optional<OrbitRings> orbit_rings_named(std::string_view name);
 
 struct RenderSettings {
   int width_px = 1280;  // frame size; checked against the GL context's limits
@@ -33,6 +43,7 @@ struct RenderSettings {
   // How far back in time the trails reach (tu), >= 0; 0 draws no trails. The default is about one
   // orbit at 7000 km (2 pi a^1.5 = 7.27 tu).
   double trail_length_tu = 7.3;
+  OrbitRings orbit_rings = OrbitRings::automatic;
   // MSAA samples of the draw framebuffer, clamped to GL_MAX_SAMPLES. 1 (no MSAA) is the default:
   // every primitive is anti-aliased in its shader (line and disc edges, glyph coverage, the
   // Earth's limb), and 4x MSAA made llvmpipe 3-4 times slower (render/README.md).

@@ -45,6 +45,7 @@ namespace {
 struct RenderOptions {
   std::string scenario_path, out, frames_dir, timeseries, size = "1280x720", gl = "automatic";
   std::string layout = "inset", hill_centre = "satellite1", camera = "formation", preset = "veryfast";
+  std::string orbit_rings = "auto";
   int fps = 30, crf = 18;
   long long frames = 0;                         // 0: from --duration
   double duration_s = 10.0;                     // video length when --frames is not given
@@ -57,8 +58,10 @@ struct RenderOptions {
 // The options a checkpoint keeps, as resolved (frames and time per frame as numbers, so that a
 // resume computes the same frame times bit for bit).
 RenderCheckpointOptions checkpoint_options(const RenderOptions& o, long long frames, double time_per_frame_tu) {
-  return {o.scenario_path, o.size,   o.fps, frames,       time_per_frame_tu, o.layout,
-          o.hill_centre,   o.camera, o.gl,  o.no_overlay, o.frames_dir,      o.timeseries};
+  RenderCheckpointOptions c{o.scenario_path, o.size,   o.fps, frames,       time_per_frame_tu, o.layout,
+                            o.hill_centre,   o.camera, o.gl,  o.no_overlay, o.frames_dir,      o.timeseries};
+  c.orbit_rings = o.orbit_rings;
+  return c;
 }
 
 // A resume renders what the checkpoint describes: its options replace the command line's.
@@ -76,6 +79,7 @@ void adopt_checkpoint_options(RenderOptions& o, const RenderCheckpointOptions& c
   o.no_overlay = c.no_overlay;
   o.frames_dir = c.frames_dir;
   o.timeseries = c.timeseries;
+  o.orbit_rings = c.orbit_rings;
 }
 
 render::RenderSettings settings_from(const RenderOptions& o) {
@@ -84,6 +88,7 @@ render::RenderSettings settings_from(const RenderOptions& o) {
   s.hill_layout = o.layout == "split" ? render::HillLayout::split : render::HillLayout::inset;
   s.hill_centre = o.hill_centre == "barycentre" ? render::HillCentre::barycentre : render::HillCentre::satellite1;
   s.camera_target = o.camera == "earth" ? render::CameraTarget::earth : render::CameraTarget::formation;
+  s.orbit_rings = render::orbit_rings_named(o.orbit_rings).value_or(render::OrbitRings::automatic);
   return s;
 }
 
@@ -408,6 +413,11 @@ void add_render_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--camera", o->camera, "formation | earth")
       ->capture_default_str()
       ->check(CLI::IsMember({"formation", "earth"}));
+  cmd->add_option("--orbit-rings", o->orbit_rings,
+                  "each satellite's osculating orbit as a ring: auto (when a frame spans more than 5 % of an orbit) | "
+                  "on | off")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "on", "off"}));
   cmd->add_flag("--no-overlay", o->no_overlay, "frames without the status and parameter panels");
   cmd->add_flag("--quiet", o->quiet, "no progress output");
   cmd->add_flag("--stats", o->stats, "print the frame rate and the time per frame of each stage");

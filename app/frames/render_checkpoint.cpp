@@ -29,6 +29,7 @@ void write_render_checkpoint(const std::filesystem::path& out_dir, const RenderC
     w.flag(o.no_overlay);
     w.text(o.frames_dir);
     w.text(o.timeseries);
+    w.text(o.orbit_rings);
   });
 }
 
@@ -48,6 +49,7 @@ RenderCheckpointState read_render_checkpoint(const std::filesystem::path& out_di
     o.no_overlay = r.flag();
     o.frames_dir = r.text();
     o.timeseries = r.text();
+    o.orbit_rings = r.text();
   });
   return state;
 }

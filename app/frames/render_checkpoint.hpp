@@ -22,6 +22,7 @@ struct RenderCheckpointOptions {
   std::string layout, hill_centre, camera, gl;
   bool no_overlay = false;
   std::string frames_dir, timeseries;  // "" = none
+  std::string orbit_rings = "auto";    // auto | on | off
 };
 
 struct RenderCheckpointState {

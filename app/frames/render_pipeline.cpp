@@ -17,6 +17,7 @@
 
 #include "app/frames/render_pipeline_queue.hpp"
 #include "app/frames/video_writer.hpp"
+#include "render/orbit_trail.hpp"
 #include "sim/diagnostics/run_statistics.hpp"
 #include "sim/units.hpp"
 
@@ -61,10 +62,20 @@ class StageTimer {
 void use_render_thread_defaults() { setenv("LP_NUM_THREADS", std::to_string(kLlvmpipeThreads).c_str(), 0); }
 
 long long trail_snapshots_per_frame(const FormationState& initial, double time_per_frame_tu) {
-  constexpr double kTrailSamplesPerRevolution = 64.0;
-  const double revolution_tu = units::two_pi * std::pow(diagnose(initial).satellites[0].a, 1.5);
-  return std::max(1LL,
-                  static_cast<long long>(std::ceil(time_per_frame_tu / (revolution_tu / kTrailSamplesPerRevolution))));
+  // States 1.8 degrees of true anomaly apart at most, where the orbit is fastest: the mean
+  // anomaly's rate times (1 + e)^2 / (1 - e^2)^1.5 at perigee, for the most eccentric and the
+  // shortest orbit of the formation (eccentricities above 0.9 count as 0.9).
+  constexpr double kStepDeg = 0.9 * render::kTrailMaxArcDeg;
+  double samples_per_tu = 0.0;
+  for (const SatelliteDiagnostics& s : diagnose(initial).satellites) {
+    if (!(s.a > 0.0) || !std::isfinite(s.a)) continue;
+    const double e = std::clamp(s.e, 0.0, 0.9);
+    const double perigee_rate = std::pow(1.0 + e, 2) / std::pow(1.0 - e * e, 1.5);
+    const double revolution_tu = units::two_pi * std::pow(s.a, 1.5);
+    samples_per_tu = std::max(samples_per_tu, 360.0 / kStepDeg * perigee_rate / revolution_tu);
+  }
+  if (samples_per_tu == 0.0) return 1;
+  return std::max(1LL, static_cast<long long>(std::ceil(time_per_frame_tu * samples_per_tu)));
 }
 
 std::string format_stats(const PipelineStats& s) {

@@ -43,9 +43,10 @@ inline constexpr int kLlvmpipeThreads = 2;
 // before make_gl_context.
 void use_render_thread_defaults();
 
-// How many snapshots to take per frame (>= 1) so that they are at most 1/64 of satellite 1's
-// revolution apart and the trails stay smooth whatever the time per frame; the first of each
-// group is the frame. time_per_frame_tu > 0; initial: the formation at t = 0 (satellite 1 bound).
+// How many snapshots to take per frame (>= 1) so that neighbouring ones are at most 1.8 degrees
+// of orbital arc apart on every satellite's initial orbit (at its perigee), under the 3D trail's
+// 2-degree bound between vertices (render/orbit_trail.hpp), whatever the time per frame; the
+// first of each group is the frame. time_per_frame_tu > 0; initial: the formation at t = 0.
 long long trail_snapshots_per_frame(const FormationState& initial, double time_per_frame_tu);
 
 // Where the time goes, summed over one run (steady_clock wall time, seconds) with CPU times

@@ -24,14 +24,15 @@ constexpr Named kNamed[] = {
     {"camera.zoom", ReplayParameterKind::camera_zoom},
     {"layout", ReplayParameterKind::layout},
     {"hill.centre", ReplayParameterKind::hill_centre},
+    {"view.orbit-rings", ReplayParameterKind::orbit_rings},
 };
 
 }  // namespace
 
 const std::vector<std::string>& replay_parameter_names() {
   static const std::vector<std::string> names = {
-      "thrust.epsilon", "thrust.power",     "thruster.K",  "gravity", "time-scale", "camera.target",
-      "camera.azimuth", "camera.elevation", "camera.zoom", "layout",  "hill.centre"};
+      "thrust.epsilon", "thrust.power",     "thruster.K",  "gravity", "time-scale",  "camera.target",
+      "camera.azimuth", "camera.elevation", "camera.zoom", "layout",  "hill.centre", "view.orbit-rings"};
   return names;
 }
 
@@ -63,13 +64,15 @@ bool is_numeric(ReplayParameterKind kind) {
 
 const std::vector<std::string>& replay_parameter_words(ReplayParameterKind kind) {
   static const std::vector<std::string> none, on_off{"on", "off"}, gravity{"point", "j2", "harmonics"},
-      target{"formation", "earth"}, layout{"inset", "split"}, centre{"satellite1", "barycentre"};
+      target{"formation", "earth"}, layout{"inset", "split"}, centre{"satellite1", "barycentre"},
+      rings{"auto", "on", "off"};
   switch (kind) {
     case ReplayParameterKind::thruster: return on_off;
     case ReplayParameterKind::gravity: return gravity;
     case ReplayParameterKind::camera_target: return target;
     case ReplayParameterKind::layout: return layout;
     case ReplayParameterKind::hill_centre: return centre;
+    case ReplayParameterKind::orbit_rings: return rings;
     default: return none;
   }
 }

@@ -20,6 +20,7 @@ enum class ReplayParameterKind {
   camera_zoom,       // > 0
   layout,            // inset | split
   hill_centre,       // satellite1 | barycentre
+  orbit_rings,       // view.orbit-rings: auto | on | off (render/render_settings.hpp)
 };
 
 struct ReplayParameter {

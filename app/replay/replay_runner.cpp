@@ -89,6 +89,9 @@ void apply_view(const ReplayStatement& s, render::RenderSettings& v) {
     case ReplayParameterKind::hill_centre:
       v.hill_centre = s.value == "barycentre" ? render::HillCentre::barycentre : render::HillCentre::satellite1;
       break;
+    case ReplayParameterKind::orbit_rings:
+      v.orbit_rings = render::orbit_rings_named(s.value).value_or(render::OrbitRings::automatic);
+      break;
     default: break;
   }
 }
@@ -97,7 +100,8 @@ bool is_view(const std::string& name) {
   const ReplayParameterKind k = find_replay_parameter(name)->kind;
   return k == ReplayParameterKind::camera_target || k == ReplayParameterKind::camera_azimuth ||
          k == ReplayParameterKind::camera_elevation || k == ReplayParameterKind::camera_zoom ||
-         k == ReplayParameterKind::layout || k == ReplayParameterKind::hill_centre;
+         k == ReplayParameterKind::layout || k == ReplayParameterKind::hill_centre ||
+         k == ReplayParameterKind::orbit_rings;
 }
 
 bool is_sim(const std::string& name) {
