@@ -86,8 +86,9 @@ PipelineStats render_once(const SimulationSetup& setup, const BenchOptions& o, i
   auto context = render::make_gl_context(render::parse_gl_backend(o.gl), width, height);
   render::FrameRenderer renderer(*context, settings, render::default_render_assets());
   VideoWriter video(video_path, width, height, FrameRate(kBenchFps), kBenchCrf, "veryfast", o.encoder_threads);
-  const long long sub = trail_snapshots_per_frame(setup.initial, kBenchTimePerFrameTu);
-  SnapshotProducer producer(setup, kBenchTimePerFrameTu, sub, o.frames);
+  const long long sub = trail_snapshots_per_frame(setup.initial, kBenchTimePerFrameTu, settings.trail_length_tu);
+  SnapshotProducer producer(setup, kBenchTimePerFrameTu, sub, o.frames, SnapshotProducer::kDefaultCapacity, {},
+                            settings.trail_length_tu);
   PipelineOptions options;
   options.snapshots_per_frame = sub;
   options.sequential = o.sequential;

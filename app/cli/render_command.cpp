@@ -289,7 +289,8 @@ int draw_frames(const RenderInputs& in, bool checkpointed) {
   }
   const long long resume_from = in.resumed.frames.frames_done;
   // Snapshots on a lattice fine enough for trails; every sub-th one is a frame.
-  const long long sub = trail_snapshots_per_frame(in.setup.initial, in.time_per_frame);
+  const double feed_tu = in.settings.trail_length_tu;
+  const long long sub = trail_snapshots_per_frame(in.setup.initial, in.time_per_frame, feed_tu);
   use_render_thread_defaults();
   auto context = render::make_gl_context(render::parse_gl_backend(o.gl), in.settings.width_px, in.settings.height_px);
   render::FrameRenderer renderer(*context, in.settings, render::default_render_assets());
@@ -306,7 +307,8 @@ int draw_frames(const RenderInputs& in, bool checkpointed) {
                              if (checkpointed) checkpointer.frame_written(done, h);
                            });
   FrameTimeseries timeseries(o.timeseries, in.setup.initial.size());
-  SnapshotProducer producer(in.setup, in.time_per_frame, sub, in.frames);
+  SnapshotProducer producer(in.setup, in.time_per_frame, sub, in.frames, SnapshotProducer::kDefaultCapacity, {},
+                            feed_tu);
   Progress progress("render " + in.scenario.path.filename().string(), static_cast<double>(in.frames), "frames",
                     o.quiet);
   PipelineOptions pipeline_options;

@@ -61,7 +61,8 @@ class StageTimer {
 
 void use_render_thread_defaults() { setenv("LP_NUM_THREADS", std::to_string(kLlvmpipeThreads).c_str(), 0); }
 
-long long trail_snapshots_per_frame(const FormationState& initial, double time_per_frame_tu) {
+long long trail_snapshots_per_frame(const FormationState& initial, double time_per_frame_tu, double feed_tu) {
+  time_per_frame_tu = std::min(time_per_frame_tu, feed_tu);
   // States 1.8 degrees of true anomaly apart at most, where the orbit is fastest: the mean
   // anomaly's rate times (1 + e)^2 / (1 - e^2)^1.5 at perigee, for the most eccentric and the
   // shortest orbit of the formation (eccentricities above 0.9 count as 0.9).
@@ -76,6 +77,12 @@ long long trail_snapshots_per_frame(const FormationState& initial, double time_p
   }
   if (samples_per_tu == 0.0) return 1;
   return std::max(1LL, static_cast<long long>(std::ceil(time_per_frame_tu * samples_per_tu)));
+}
+
+double trail_snapshot_time(double t0, double span_tu, long long i, long long per_frame, double feed_tu) {
+  const auto n = static_cast<double>(per_frame);
+  if (!(span_tu > feed_tu)) return t0 + static_cast<double>(i) * (span_tu / n);
+  return (t0 + span_tu) - static_cast<double>(per_frame - i) * (feed_tu / n);
 }
 
 std::string format_stats(const PipelineStats& s) {

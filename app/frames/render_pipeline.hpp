@@ -23,6 +23,7 @@
 // names). The simulation thread stops when its SnapshotProducer is destroyed.
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <string>
 
 #include "app/frames/frame_sink.hpp"
@@ -47,7 +48,15 @@ void use_render_thread_defaults();
 // of orbital arc apart on every satellite's initial orbit (at its perigee), under the 3D trail's
 // 2-degree bound between vertices (render/orbit_trail.hpp), whatever the time per frame; the
 // first of each group is the frame. time_per_frame_tu > 0; initial: the formation at t = 0.
-long long trail_snapshots_per_frame(const FormationState& initial, double time_per_frame_tu);
+// feed_tu: the trails' length; states older than that before a frame never reach its trails, so
+// the snapshots need only cover min(time_per_frame_tu, feed_tu) (trail_snapshot_time).
+long long trail_snapshots_per_frame(const FormationState& initial, double time_per_frame_tu,
+                                    double feed_tu = std::numeric_limits<double>::infinity());
+
+// The time of snapshot i (1..per_frame - 1) between a frame at t0 and the next, span_tu <= feed_tu
+// later: t0 + i span_tu / per_frame; where the frames are further apart, evenly over the last
+// feed_tu before the next frame instead: t0 + span_tu - (per_frame - i) feed_tu / per_frame.
+double trail_snapshot_time(double t0, double span_tu, long long i, long long per_frame, double feed_tu);
 
 // Where the time goes, summed over one run (steady_clock wall time, seconds) with CPU times
 // (CLOCK_THREAD_CPUTIME_ID per thread, getrusage for the process).

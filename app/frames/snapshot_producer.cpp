@@ -1,5 +1,7 @@
 #include "app/frames/snapshot_producer.hpp"
 
+#include "app/frames/render_pipeline.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -15,10 +17,11 @@
 namespace ff {
 
 SnapshotProducer::SnapshotProducer(const SimulationSetup& setup, double frame_tu, long long per_frame, long long frames,
-                                   std::size_t capacity, const std::vector<ScheduledChange>& schedule)
+                                   std::size_t capacity, const std::vector<ScheduledChange>& schedule, double feed_tu)
     : setup_(setup),
       sim_(setup),
       frame_tu_(frame_tu),
+      feed_tu_(feed_tu),
       per_frame_(std::max<long long>(per_frame, 1)),
       frames_(frames),
       capacity_(std::max<std::size_t>(capacity, 1)) {
@@ -41,10 +44,11 @@ const std::vector<double>& checked_times(const std::vector<double>& t) {
 
 SnapshotProducer::SnapshotProducer(const SimulationSetup& setup, std::vector<double> frame_times_tu,
                                    std::vector<long long> per_frame, std::size_t capacity,
-                                   const std::vector<ScheduledChange>& schedule, bool gated)
+                                   const std::vector<ScheduledChange>& schedule, bool gated, double feed_tu)
     : setup_(setup),
       sim_(setup),
       frame_tu_(0.0),
+      feed_tu_(feed_tu),
       frame_times_tu_(checked_times(frame_times_tu)),
       per_frame_(1),
       frames_(static_cast<long long>(frame_times_tu_.size())),
@@ -190,14 +194,14 @@ bool SnapshotProducer::is_frame_index(long long k) const {
 double SnapshotProducer::lattice_time(long long k) const {
   const auto [q, i] = frame_of(k);
   if (frame_times_tu_.empty()) {
-    const double sub_tu = frame_tu_ / static_cast<double>(per_frame_);
-    return static_cast<double>(q) * frame_tu_ + static_cast<double>(i) * sub_tu;
+    if (i == 0) return static_cast<double>(q) * frame_tu_;
+    return trail_snapshot_time(static_cast<double>(q) * frame_tu_, frame_tu_, i, per_frame_, feed_tu_);
   }
   const double t0 = frame_times_tu_[static_cast<std::size_t>(q)];
   if (i == 0) return t0;
   const double t1 = frame_times_tu_[static_cast<std::size_t>(q + 1)];
   const long long per_frame = first_index_[static_cast<std::size_t>(q + 1)] - first_index_[static_cast<std::size_t>(q)];
-  return t0 + static_cast<double>(i) * ((t1 - t0) / static_cast<double>(per_frame));
+  return trail_snapshot_time(t0, t1 - t0, i, per_frame, feed_tu_);
 }
 
 void SnapshotProducer::open_frame(long long q) {

@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <deque>
 #include <exception>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -69,8 +70,11 @@ class SnapshotProducer {
   // frame_tu computes them, and the snapshots in between feed the trails. Snapshot number
   // k = q * per_frame + i is lattice index k. `schedule` holds changes known in advance (e.g. a
   // script's), checked like schedule() before the thread starts, so index 0 can be targeted.
+  // feed_tu: the trails' length; where frames are further apart, the snapshots between them cover
+  // only the last feed_tu before the next frame (trail_snapshot_time, render_pipeline.hpp).
   SnapshotProducer(const SimulationSetup& setup, double frame_tu, long long per_frame, long long frames,
-                   std::size_t capacity = 256, const std::vector<ScheduledChange>& schedule = {});
+                   std::size_t capacity = kDefaultCapacity, const std::vector<ScheduledChange>& schedule = {},
+                   double feed_tu = std::numeric_limits<double>::infinity());
   // Frames at the given times instead (a replay's time-scale changes and pauses), non-decreasing
   // and finite, at least one (else std::invalid_argument): frame q at frame_times_tu[q], its
   // per_frame[q] (>= 1; one entry per frame) snapshots evenly between frame_times_tu[q] and
@@ -79,7 +83,9 @@ class SnapshotProducer {
   // open_frame() has released that frame, so changes for frame q + 1 can be scheduled while frame q
   // is drawn (a replay's overlay input), whatever the thread timing.
   SnapshotProducer(const SimulationSetup& setup, std::vector<double> frame_times_tu, std::vector<long long> per_frame,
-                   std::size_t capacity, const std::vector<ScheduledChange>& schedule, bool gated);
+                   std::size_t capacity, const std::vector<ScheduledChange>& schedule, bool gated,
+                   double feed_tu = std::numeric_limits<double>::infinity());
+  static constexpr std::size_t kDefaultCapacity = 256;
   ~SnapshotProducer();  // stops and joins the thread
   SnapshotProducer(const SnapshotProducer&) = delete;
   SnapshotProducer& operator=(const SnapshotProducer&) = delete;
@@ -132,6 +138,7 @@ class SnapshotProducer {
   long long last_index() const;
 
   double frame_tu_;
+  double feed_tu_;
   std::vector<double> frame_times_tu_;  // empty: frame q at q * frame_tu_
   std::vector<long long> first_index_;  // with frame times: frame q's first lattice index (and one past the end)
   long long per_frame_, frames_;

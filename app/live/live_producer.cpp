@@ -1,5 +1,7 @@
 #include "app/live/live_producer.hpp"
 
+#include "render/render_settings.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -74,7 +76,10 @@ void LiveProducer::run_frames() {
   };
   double time_scale = time_scale_;
   double dt = frame_tu(time_scale, fps_);
-  long long per_frame = trail_snapshots_per_frame(setup_.initial, dt);
+  // The live page draws trails of the default length (render_settings.hpp): the snapshots between
+  // frames need cover no more than that.
+  const double feed_tu = render::RenderSettings{}.trail_length_tu;
+  long long per_frame = trail_snapshots_per_frame(setup_.initial, dt, feed_tu);
   double base_t = 0.0;
   long long base_q = 0;
   std::vector<Snapshot> trail;
@@ -103,7 +108,7 @@ void LiveProducer::run_frames() {
           base_t = sim_.state().t_tu;
           base_q = q;
           dt = frame_tu(time_scale, fps_);
-          per_frame = trail_snapshots_per_frame(setup_.initial, dt);
+          per_frame = trail_snapshots_per_frame(setup_.initial, dt, feed_tu);
         }
       }
     }
@@ -120,9 +125,9 @@ void LiveProducer::run_frames() {
     }
     changed_.notify_all();
     // The trail towards frame q + 1 (the lattice of the step now in force).
-    const double t_q = base_t + static_cast<double>(q - base_q) * dt, sub_tu = dt / static_cast<double>(per_frame);
+    const double t_q = base_t + static_cast<double>(q - base_q) * dt;
     for (long long i = 1; i < per_frame; ++i) {
-      if (sim_.advance_to(t_q + static_cast<double>(i) * sub_tu) != RunStatus::ok) break;
+      if (sim_.advance_to(trail_snapshot_time(t_q, dt, i, per_frame, feed_tu)) != RunStatus::ok) break;
       trail.push_back(dressed(snapshot_of(time_scale)));
     }
   }

@@ -233,7 +233,7 @@ struct ReplayPlay {
   std::vector<long long> trail_counts(const std::vector<double>& rates_tu) const {
     std::vector<long long> counts;
     for (long long q = 0; q < tl.frames; ++q)
-      counts.push_back(trail_snapshots_per_frame(tl.setup.initial, rates_tu[q]));
+      counts.push_back(trail_snapshots_per_frame(tl.setup.initial, rates_tu[q], view.trail_length_tu));
     return counts;
   }
 
@@ -440,7 +440,8 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
 
   std::vector<ScheduledChange> first;
   if (ParameterChange c = play.script_changes(0, {}); !c.empty()) first.push_back({0, std::move(c)});
-  SnapshotProducer producer(tl.setup, tl.frame_times_tu, play.trail_counts(tl.clock.rates()), 256, first, true);
+  SnapshotProducer producer(tl.setup, tl.frame_times_tu, play.trail_counts(tl.clock.rates()),
+                            SnapshotProducer::kDefaultCapacity, first, true, play.view.trail_length_tu);
   play.producer = &producer;
   producer.open_frame(0);
   Progress progress("replay " + tl.script.file.filename().string(), static_cast<double>(tl.frames), "frames", o.quiet);

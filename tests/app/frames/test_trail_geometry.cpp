@@ -1,5 +1,5 @@
-// The 3D trails are paths, never chords: fed at the cadence the render, replay and live
-// producers use (trail_snapshots_per_frame), a trail's neighbouring vertices stay under 2 degrees
+// The 3D trails are paths, never chords: fed at the cadence and times the render, replay and live
+// producers use (trail_snapshots_per_frame, trail_snapshot_time), a trail's neighbouring vertices stay under 2 degrees
 // of orbital arc apart at time scales from 1x to 1e7x (30 frames a second), on a near-circular
 // orbit and on an eccentric one, for the default trail and a long one; the vertex count stays
 // bounded; and the Hermite curve drawn between two vertices stays on the orbit. The variant that
@@ -34,20 +34,22 @@ struct TrailShape {
   std::size_t vertices = 0;
 };
 
-// The trail at the end of two frames of `time_scale`, fed every frame_tu / per_frame (the states
-// older than the trail never reach it, so only the last part of the lattice is fed).
+// The trail at the third frame of `time_scale`, fed as the producers feed it: each frame's state,
+// then per_frame - 1 states towards the next frame at trail_snapshot_time (spread over the whole
+// frame, or over the last trail_tu before the next one where frames are further apart).
 TrailShape trail_after(const KeplerElements& el, double time_scale, double trail_tu, long long per_frame) {
   const double frame_tu = time_scale / kFps / units::time_unit_s;
-  const double step_tu = frame_tu / static_cast<double>(per_frame);
-  const double end_tu = 2.0 * frame_tu;
   render::OrbitTrail trail(trail_tu);
-  const auto first = static_cast<long long>(std::max(0.0, std::floor((end_tu - 2.0 * trail_tu) / step_tu)));
-  const auto last = static_cast<long long>(std::llround(end_tu / step_tu));
-  for (long long k = first; k <= last; ++k) {
-    const double t = static_cast<double>(k) * step_tu;
+  const auto push = [&](double t) {
     const CartesianState s = test::kepler_after(el, t);
     trail.push(t, s.r, s.v);
+  };
+  for (int q = 0; q < 2; ++q) {
+    const double t0 = q * frame_tu;
+    push(t0);
+    for (long long i = 1; i < per_frame; ++i) push(trail_snapshot_time(t0, frame_tu, i, per_frame, trail_tu));
   }
+  push(2.0 * frame_tu);
   TrailShape shape;
   const auto& v = trail.vertices();
   shape.vertices = v.size();
@@ -56,16 +58,17 @@ TrailShape trail_after(const KeplerElements& el, double time_scale, double trail
   return shape;
 }
 
-long long producer_cadence(const KeplerElements& el, double time_scale) {
+long long producer_cadence(const KeplerElements& el, double time_scale, double trail_tu) {
   const FormationState initial = test::state_from_elements({el});
-  return trail_snapshots_per_frame(initial, time_scale / kFps / units::time_unit_s);
+  return trail_snapshots_per_frame(initial, time_scale / kFps / units::time_unit_s, trail_tu);
 }
 
 TEST(TrailGeometry, NeighbouringVerticesStayUnderTwoDegreesAtEveryTimeScale) {
   for (const Orbit& orbit : kOrbits) {
     for (const double scale : {1.0, 1e3, 1e5, 1e7}) {
       for (const double trail_tu : {7.3, 60.0}) {
-        const TrailShape shape = trail_after(orbit.elements, scale, trail_tu, producer_cadence(orbit.elements, scale));
+        const TrailShape shape =
+            trail_after(orbit.elements, scale, trail_tu, producer_cadence(orbit.elements, scale, trail_tu));
         EXPECT_LT(shape.max_arc_deg, render::kTrailMaxArcDeg) << orbit.name << ", " << scale << "x, " << trail_tu;
         // Bounded: 360 degrees an orbit at no less than about 0.9 degree a vertex.
         const double orbits = trail_tu / test::period_tu(orbit.elements.a);
@@ -80,10 +83,19 @@ TEST(TrailGeometry, NeighbouringVerticesStayUnderTwoDegreesAtEveryTimeScale) {
 TEST(TrailGeometry, TheOldCadenceLeavesChords) {
   // 64 states a revolution, as the producers used to take: the check above must see it.
   const KeplerElements& el = kOrbits[0].elements;
-  const double scale = 1e5;
-  const double frame_tu = scale / kFps / units::time_unit_s;
-  const auto per_frame = static_cast<long long>(std::ceil(frame_tu / (test::period_tu(el.a) / 64.0)));
-  EXPECT_GT(trail_after(el, scale, 7.3, per_frame).max_arc_deg, render::kTrailMaxArcDeg);
+  const double scale = 1e5, trail_tu = 7.3;
+  const double covered_tu = std::min(scale / kFps / units::time_unit_s, trail_tu);
+  const auto per_frame = static_cast<long long>(std::ceil(covered_tu / (test::period_tu(el.a) / 64.0)));
+  EXPECT_GT(trail_after(el, scale, trail_tu, per_frame).max_arc_deg, render::kTrailMaxArcDeg);
+}
+
+TEST(TrailGeometry, SnapshotsCoverTheWholeFrameOrTheTrailBeforeTheNext) {
+  // Frames 2 tu apart with a 7.3 tu trail: evenly between them, as before the trail window.
+  for (long long i = 1; i < 8; ++i) EXPECT_EQ(trail_snapshot_time(10.0, 2.0, i, 8, 7.3), 10.0 + i * (2.0 / 8));
+  // 400 tu apart: the 8 states end one step before the next frame and reach 7.3 tu back.
+  EXPECT_DOUBLE_EQ(trail_snapshot_time(10.0, 400.0, 7, 8, 7.3), 410.0 - 7.3 / 8);
+  EXPECT_DOUBLE_EQ(trail_snapshot_time(10.0, 400.0, 1, 8, 7.3), 410.0 - 7 * 7.3 / 8);
+  EXPECT_GT(trail_snapshot_time(10.0, 400.0, 1, 8, 7.3), 10.0);
 }
 
 TEST(TrailGeometry, TheCurveBetweenVerticesStaysOnTheOrbit) {
