@@ -41,14 +41,24 @@ RgbaImage procedural_earth_image(int width, int height) {
   return image;
 }
 
-EarthTexture::EarthTexture(const GlApi& gl, const std::filesystem::path& day_map) : gl_(gl) {
+EarthTexture::EarthTexture(const GlApi& gl, const std::filesystem::path& path, EarthMap map) : gl_(gl) {
   RgbaImage image;
-  try {
-    image = read_image(day_map);
-  } catch (const std::runtime_error& e) {
-    warning_ = std::string(e.what()) + "; using the procedural globe";
+  if (map == EarthMap::night && path.empty()) {
     procedural_ = true;
-    image = procedural_earth_image(1024, 512);
+    image = RgbaImage{1, 1, {0, 0, 0, 255}};
+  } else {
+    try {
+      image = read_image(path);
+    } catch (const std::runtime_error& e) {
+      procedural_ = true;
+      if (map == EarthMap::day) {
+        warning_ = std::string(e.what()) + "; using the procedural globe";
+        image = procedural_earth_image(1024, 512);
+      } else {
+        warning_ = std::string(e.what()) + "; no night lights";
+        image = RgbaImage{1, 1, {0, 0, 0, 255}};
+      }
+    }
   }
   gl.GenTextures(1, &texture_);
   gl.BindTexture(GL_TEXTURE_2D, texture_);

@@ -14,15 +14,20 @@ namespace ff::render {
 // The procedural globe, width x height (width = 2 height is equirectangular).
 RgbaImage procedural_earth_image(int width, int height);
 
+// What a map is for, and so what stands in for a missing file: the procedural globe for the day
+// map, darkness (a black texel) for the night lights.
+enum class EarthMap { day, night };
+
 class EarthTexture {
  public:
-  EarthTexture(const GlApi& gl, const std::filesystem::path& day_map);
+  // A night map with an empty path is darkness without a warning.
+  EarthTexture(const GlApi& gl, const std::filesystem::path& path, EarthMap map = EarthMap::day);
   ~EarthTexture();
   EarthTexture(const EarthTexture&) = delete;
   EarthTexture& operator=(const EarthTexture&) = delete;
 
   GLuint id() const { return texture_; }
-  bool procedural() const { return procedural_; }
+  bool procedural() const { return procedural_; }          // a fallback is in use (procedural globe or darkness)
   const std::string& warning() const { return warning_; }  // why the fallback is used
 
  private:

@@ -19,6 +19,7 @@
 #include "render/orbit_trail.hpp"
 #include "render/palette.hpp"
 #include "render/shader_program.hpp"
+#include "render/star_field.hpp"
 #include "render/text_renderer.hpp"
 #include "sim/units.hpp"
 
@@ -46,6 +47,17 @@ glm::mat4 pixel_projection(int width, int height) {
 
 glm::vec2 size_of(const PixelRect& r) { return {static_cast<float>(r.width), static_cast<float>(r.height)}; }
 
+// The catalogue, or no stars and a warning when it cannot be read (an empty path: none, silently).
+std::vector<Star> load_stars(const std::filesystem::path& path, std::vector<std::string>& warnings) {
+  if (path.empty()) return {};
+  try {
+    return read_star_catalogue(path);
+  } catch (const std::runtime_error& e) {
+    warnings.push_back(std::string(e.what()) + "; no stars");
+    return {};
+  }
+}
+
 }  // namespace
 
 struct FrameRenderer::Impl {
@@ -60,8 +72,11 @@ struct FrameRenderer::Impl {
         line_program(gl, assets.shader_dir, "line", ShaderStages::vertex_geometry_fragment),
         marker_program(gl, assets.shader_dir, "marker", ShaderStages::vertex_geometry_fragment),
         label_program(gl, assets.shader_dir, "label"),
+        star_program(gl, assets.shader_dir, "star", ShaderStages::vertex_geometry_fragment),
         earth_mesh(gl),
         earth_texture(gl, assets.earth_texture),
+        night_texture(gl, assets.night_lights, EarthMap::night),
+        stars(gl, load_stars(assets.star_catalogue, warnings)),
         text(gl, assets.font, style.font_px),
         trails_3d(),
         lines_3d(gl),
@@ -72,6 +87,7 @@ struct FrameRenderer::Impl {
         labels(gl),
         hill(settings.hill_centre, settings.trail_length_tu) {
     if (earth_texture.procedural()) warnings.push_back(earth_texture.warning());
+    if (!night_texture.warning().empty()) warnings.push_back(night_texture.warning());
     if (!text.warning().empty()) warnings.push_back(text.warning());
     place_view_and_panel();
   }
@@ -133,6 +149,11 @@ struct FrameRenderer::Impl {
     gl.ActiveTexture(GL_TEXTURE0);
     gl.BindTexture(GL_TEXTURE_2D, earth_texture.id());
     gl.Uniform1i(earth_program.uniform("day_map"), 0);
+    gl.ActiveTexture(GL_TEXTURE1);
+    gl.BindTexture(GL_TEXTURE_2D, night_texture.id());
+    gl.Uniform1i(earth_program.uniform("night_map"), 1);
+    gl.Uniform1f(earth_program.uniform("night_lights"), settings.night_lights ? 1.0f : 0.0f);
+    gl.ActiveTexture(GL_TEXTURE0);
     gl.Enable(GL_CULL_FACE);
     gl.CullFace(GL_BACK);
     earth_mesh.draw();
@@ -204,6 +225,11 @@ struct FrameRenderer::Impl {
     gl.DepthFunc(GL_LESS);
     gl.DepthMask(GL_TRUE);
     gl.Enable(GL_BLEND);  // the Earth's limb pixels are partly transparent
+    if (settings.stars) {
+      gl.Disable(GL_DEPTH_TEST);  // at infinity: behind everything drawn after them
+      stars.draw(star_program, vp, size_of(view), static_cast<float>(settings.height_px) / 720.0f);
+      gl.Enable(GL_DEPTH_TEST);
+    }
     draw_earth(vp);
 
     // Trails and markers are tested against the Earth but do not hide one another.
@@ -262,10 +288,12 @@ struct FrameRenderer::Impl {
   const GlApi& gl;
   RenderSettings settings;
   FrameStyle style;
+  std::vector<std::string> warnings;  // before the members whose set-up may add to it
   OffscreenTarget target;
-  ShaderProgram earth_program, line_program, marker_program, label_program;
+  ShaderProgram earth_program, line_program, marker_program, label_program, star_program;
   EarthMesh earth_mesh;
-  EarthTexture earth_texture;
+  EarthTexture earth_texture, night_texture;
+  StarField stars;
   TextRenderer text;
   std::vector<OrbitTrail> trails_3d;
   LineBatch lines_3d;
@@ -282,7 +310,6 @@ struct FrameRenderer::Impl {
   std::optional<double> last_drawn_t_tu;  // the time of the last frame drawn
   double frame_span_tu = 0.0;             // and the time it spanned
   std::optional<OrbitCamera> camera;
-  std::vector<std::string> warnings;
 };
 
 namespace {

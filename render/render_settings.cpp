@@ -20,7 +20,8 @@ std::optional<OrbitRings> orbit_rings_named(std::string_view name) {
 
 RenderAssets default_render_assets() {
   return {FORMFLIGHT_SHADER_DIR, "/usr/share/xplanet/images/earth.jpg",
-          "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"};
+          "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", "/usr/share/xplanet/images/night.jpg",
+          "/usr/share/xplanet/stars/BSC"};
 }
 
 }  // namespace ff::render

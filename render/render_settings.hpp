@@ -44,6 +44,11 @@ struct RenderSettings {
   // orbit at 7000 km (2 pi a^1.5 = 7.27 tu).
   double trail_length_tu = 7.3;
   OrbitRings orbit_rings = OrbitRings::automatic;
+  // City lights on the night hemisphere (RenderAssets::night_lights), fading in across the
+  // terminator's twilight band.
+  bool night_lights = true;
+  // The bright stars behind everything (RenderAssets::star_catalogue).
+  bool stars = true;
   // MSAA samples of the draw framebuffer, clamped to GL_MAX_SAMPLES. 1 (no MSAA) is the default:
   // every primitive is anti-aliased in its shader (line and disc edges, glyph coverage, the
   // Earth's limb), and 4x MSAA made llvmpipe 3-4 times slower (render/README.md).
@@ -57,10 +62,17 @@ struct RenderAssets {
   std::filesystem::path shader_dir;
   std::filesystem::path earth_texture;  // equirectangular day map, longitude -180..180 left to right
   std::filesystem::path font;           // a TrueType font
+  // Night lights, the same projection as the day map; empty: none, silently; a file that cannot be
+  // read: none, with a warning.
+  std::filesystem::path night_lights;
+  // The Yale Bright Star Catalogue as xplanet ships it (render/star_field.hpp); empty: no stars,
+  // silently; a file that cannot be read: no stars, with a warning.
+  std::filesystem::path star_catalogue;
 };
 
 // The shader folder of this source tree (FORMFLIGHT_SHADER_DIR, set by render/CMakeLists.txt),
-// /usr/share/xplanet/images/earth.jpg (Debian xplanet-images) and DejaVu Sans
+// /usr/share/xplanet/images/earth.jpg and night.jpg (Debian xplanet-images), the star catalogue
+// /usr/share/xplanet/stars/BSC (Debian xplanet) and DejaVu Sans
 // (Debian fonts-dejavu-core).
 RenderAssets default_render_assets();
 

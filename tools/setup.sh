@@ -16,7 +16,7 @@ packages=(
   libgtest-dev libgmock-dev libgeographiclib-dev libbenchmark-dev libboost-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev libglm-dev libstb-dev libimgui-dev
-  xplanet-images fonts-dejavu-core
+  xplanet-images xplanet fonts-dejavu-core
   libplplot-dev plplot-driver-cairo
   libturbojpeg0-dev libglfw3-dev
 )

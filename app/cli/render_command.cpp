@@ -45,7 +45,7 @@ namespace {
 struct RenderOptions {
   std::string scenario_path, out, frames_dir, timeseries, size = "1280x720", gl = "automatic";
   std::string layout = "inset", hill_centre = "satellite1", camera = "formation", preset = "veryfast";
-  std::string orbit_rings = "auto";
+  std::string orbit_rings = "auto", night_lights = "on", stars = "on";
   int fps = 30, crf = 18;
   long long frames = 0;                         // 0: from --duration
   double duration_s = 10.0;                     // video length when --frames is not given
@@ -61,6 +61,8 @@ RenderCheckpointOptions checkpoint_options(const RenderOptions& o, long long fra
   RenderCheckpointOptions c{o.scenario_path, o.size,   o.fps, frames,       time_per_frame_tu, o.layout,
                             o.hill_centre,   o.camera, o.gl,  o.no_overlay, o.frames_dir,      o.timeseries};
   c.orbit_rings = o.orbit_rings;
+  c.night_lights = o.night_lights;
+  c.stars = o.stars;
   return c;
 }
 
@@ -80,6 +82,8 @@ void adopt_checkpoint_options(RenderOptions& o, const RenderCheckpointOptions& c
   o.frames_dir = c.frames_dir;
   o.timeseries = c.timeseries;
   o.orbit_rings = c.orbit_rings;
+  o.night_lights = c.night_lights;
+  o.stars = c.stars;
 }
 
 render::RenderSettings settings_from(const RenderOptions& o) {
@@ -89,6 +93,8 @@ render::RenderSettings settings_from(const RenderOptions& o) {
   s.hill_centre = o.hill_centre == "barycentre" ? render::HillCentre::barycentre : render::HillCentre::satellite1;
   s.camera_target = o.camera == "earth" ? render::CameraTarget::earth : render::CameraTarget::formation;
   s.orbit_rings = render::orbit_rings_named(o.orbit_rings).value_or(render::OrbitRings::automatic);
+  s.night_lights = o.night_lights == "on";
+  s.stars = o.stars == "on";
   return s;
 }
 
@@ -420,6 +426,12 @@ void add_render_command(CLI::App& root, int& exit_code) {
                   "on | off")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "on", "off"}));
+  cmd->add_option("--night-lights", o->night_lights, "city lights on the Earth's night side: on | off")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--stars", o->stars, "the bright stars behind the 3D view: on | off")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"on", "off"}));
   cmd->add_flag("--no-overlay", o->no_overlay, "frames without the status and parameter panels");
   cmd->add_flag("--quiet", o->quiet, "no progress output");
   cmd->add_flag("--stats", o->stats, "print the frame rate and the time per frame of each stage");

@@ -30,6 +30,8 @@ void write_render_checkpoint(const std::filesystem::path& out_dir, const RenderC
     w.text(o.frames_dir);
     w.text(o.timeseries);
     w.text(o.orbit_rings);
+    w.text(o.night_lights);
+    w.text(o.stars);
   });
 }
 
@@ -50,6 +52,8 @@ RenderCheckpointState read_render_checkpoint(const std::filesystem::path& out_di
     o.frames_dir = r.text();
     o.timeseries = r.text();
     o.orbit_rings = r.text();
+    o.night_lights = r.text();
+    o.stars = r.text();
   });
   return state;
 }

@@ -23,6 +23,8 @@ struct RenderCheckpointOptions {
   bool no_overlay = false;
   std::string frames_dir, timeseries;  // "" = none
   std::string orbit_rings = "auto";    // auto | on | off
+  std::string night_lights = "on";     // on | off
+  std::string stars = "on";            // on | off
 };
 
 struct RenderCheckpointState {

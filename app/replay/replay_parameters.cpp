@@ -25,14 +25,17 @@ constexpr Named kNamed[] = {
     {"layout", ReplayParameterKind::layout},
     {"hill.centre", ReplayParameterKind::hill_centre},
     {"view.orbit-rings", ReplayParameterKind::orbit_rings},
+    {"view.night-lights", ReplayParameterKind::night_lights},
+    {"view.stars", ReplayParameterKind::stars},
 };
 
 }  // namespace
 
 const std::vector<std::string>& replay_parameter_names() {
   static const std::vector<std::string> names = {
-      "thrust.epsilon", "thrust.power",     "thruster.K",  "gravity", "time-scale",  "camera.target",
-      "camera.azimuth", "camera.elevation", "camera.zoom", "layout",  "hill.centre", "view.orbit-rings"};
+      "thrust.epsilon", "thrust.power",     "thruster.K",        "gravity",     "time-scale",
+      "camera.target",  "camera.azimuth",   "camera.elevation",  "camera.zoom", "layout",
+      "hill.centre",    "view.orbit-rings", "view.night-lights", "view.stars"};
   return names;
 }
 
@@ -73,6 +76,8 @@ const std::vector<std::string>& replay_parameter_words(ReplayParameterKind kind)
     case ReplayParameterKind::layout: return layout;
     case ReplayParameterKind::hill_centre: return centre;
     case ReplayParameterKind::orbit_rings: return rings;
+    case ReplayParameterKind::night_lights:
+    case ReplayParameterKind::stars: return on_off;
     default: return none;
   }
 }

@@ -21,6 +21,8 @@ enum class ReplayParameterKind {
   layout,            // inset | split
   hill_centre,       // satellite1 | barycentre
   orbit_rings,       // view.orbit-rings: auto | on | off (render/render_settings.hpp)
+  night_lights,      // view.night-lights: on | off
+  stars,             // view.stars: on | off
 };
 
 struct ReplayParameter {

@@ -92,6 +92,8 @@ void apply_view(const ReplayStatement& s, render::RenderSettings& v) {
     case ReplayParameterKind::orbit_rings:
       v.orbit_rings = render::orbit_rings_named(s.value).value_or(render::OrbitRings::automatic);
       break;
+    case ReplayParameterKind::night_lights: v.night_lights = s.value == "on"; break;
+    case ReplayParameterKind::stars: v.stars = s.value == "on"; break;
     default: break;
   }
 }
@@ -101,7 +103,8 @@ bool is_view(const std::string& name) {
   return k == ReplayParameterKind::camera_target || k == ReplayParameterKind::camera_azimuth ||
          k == ReplayParameterKind::camera_elevation || k == ReplayParameterKind::camera_zoom ||
          k == ReplayParameterKind::layout || k == ReplayParameterKind::hill_centre ||
-         k == ReplayParameterKind::orbit_rings;
+         k == ReplayParameterKind::orbit_rings || k == ReplayParameterKind::night_lights ||
+         k == ReplayParameterKind::stars;
 }
 
 bool is_sim(const std::string& name) {
