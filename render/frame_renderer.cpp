@@ -11,6 +11,7 @@
 #include "render/earth_texture.hpp"
 #include "render/hill_panel.hpp"
 #include "render/label_batch.hpp"
+#include "render/label_placement.hpp"
 #include "render/line_batch.hpp"
 #include "render/marker_batch.hpp"
 #include "render/offscreen_target.hpp"
@@ -18,6 +19,7 @@
 #include "render/orbit_ring.hpp"
 #include "render/orbit_trail.hpp"
 #include "render/palette.hpp"
+#include "render/scale_bar.hpp"
 #include "render/shader_program.hpp"
 #include "render/star_field.hpp"
 #include "render/text_renderer.hpp"
@@ -30,6 +32,8 @@ constexpr float background[3] = {0.012f, 0.016f, 0.03f};
 constexpr Colour text_colour{0.92f, 0.94f, 0.97f, 1.0f};
 // Opacity of the newest part of a 3D orbit trail (fading linearly to 0 at the trail's end).
 constexpr float trail_opacity = 0.85f;
+// The lines from satellite 1 to the others.
+constexpr Colour kLinkColour{1.0f, 1.0f, 1.0f, 0.45f};
 
 void check_settings(const RenderSettings& s) {
   const auto fail = [](const std::string& what) { throw std::invalid_argument("render settings: " + what); };
@@ -239,6 +243,9 @@ struct FrameRenderer::Impl {
       for (std::size_t k = 0; k < current.r.size(); ++k)
         add_orbit_ring(current.r[k], current.v[k], satellite_colour(k));
     for (std::size_t k = 0; k < trails_3d.size(); ++k) add_trail(trails_3d[k], satellite_colour(k), vp);
+    if (settings.links)
+      for (std::size_t k = 1; k < current.r.size(); ++k)
+        lines_3d.add_segment(camera->relative(current.r[0]), kLinkColour, camera->relative(current.r[k]), kLinkColour);
     lines_3d.draw(line_program, vp, size_of(view), style.trail_px);
     markers_3d.clear();
     for (std::size_t k = 0; k < current.r.size(); ++k)
@@ -265,6 +272,66 @@ struct FrameRenderer::Impl {
     }
   }
 
+  // Where satellite k is in the frame, unless it is behind the camera, outside the 3D view or
+  // behind the Earth (the segment from the eye to it meets the unit sphere).
+  std::optional<glm::vec2> visible_pixel(const Vec3& r) const {
+    const std::optional<Vec3> p = camera->project(r, view);
+    if (!p || !view.contains(p->x(), p->y())) return std::nullopt;
+    const Vec3 eye = camera->eye(), d = r - eye;
+    const double b = eye.dot(d), a = d.squaredNorm(), c = eye.squaredNorm() - 1.0;
+    const double disc = b * b - a * c;
+    if (disc > 0.0) {
+      const double t = (-b - std::sqrt(disc)) / a;
+      if (t > 0.0 && t < 1.0) return std::nullopt;
+    }
+    return glm::vec2(static_cast<float>(p->x()), static_cast<float>(p->y()));
+  }
+
+  // The satellites' labels and the links' distances, placed so that none covers another or a
+  // marker; a label pushed away from its point gets a leader line.
+  void emit_satellite_labels() {
+    if (!text.available() || (!settings.labels && !settings.links)) return;
+    const float gap = 1.2f * style.marker_px;
+    const float height = text.line_height_px();
+    std::vector<std::optional<glm::vec2>> at(current.r.size());
+    std::vector<LabelRequest> markers, requests;
+    std::vector<std::string> texts;
+    std::vector<Colour> colours;
+    for (std::size_t k = 0; k < current.r.size(); ++k) {
+      at[k] = visible_pixel(current.r[k]);
+      if (at[k]) markers.push_back({at[k]->x, at[k]->y, 0, 0});
+    }
+    const auto request = [&](glm::vec2 p, std::string label, Colour colour) {
+      requests.push_back({p.x, p.y, text.width_px(label) + 2.0f * style.pad_px * 0.5f, height});
+      texts.push_back(std::move(label));
+      colours.push_back(colour);
+    };
+    if (settings.labels)
+      for (std::size_t k = 0; k < current.r.size(); ++k)
+        if (at[k]) request(*at[k], "sat " + std::to_string(k + 1), to_colour(satellite_colour(k)));
+    if (settings.links)
+      for (std::size_t k = 1; k < current.r.size(); ++k)
+        if (at[0] && at[k] && glm::length(*at[k] - *at[0]) > 6.0f * gap)
+          request(0.5f * (*at[0] + *at[k]), format_km(units::re_to_km((current.r[k] - current.r[0]).norm())),
+                  text_colour);
+    std::vector<LabelBox> keep_clear;
+    if (settings.hill_layout == HillLayout::inset)
+      keep_clear.push_back({static_cast<float>(panel.x), static_cast<float>(panel.y),
+                            static_cast<float>(panel.x + panel.width), static_cast<float>(panel.y + panel.height)});
+    const auto placed = place_labels(requests, markers, style.marker_px + 1.0f, view, gap, keep_clear);
+    for (std::size_t i = 0; i < placed.size(); ++i) {
+      if (!placed[i]) continue;
+      const LabelBox& b = placed[i]->box;
+      backgrounds.add_rect({b.x0, b.y0}, {b.x1, b.y1}, text.white_uv(), Colour{0.0f, 0.0f, 0.0f, 0.55f});
+      text.add_text(labels, 0.5f * (b.x0 + b.x1), b.y0, texts[i], colours[i], HAlign::centre);
+      if (placed[i]->leader) {
+        const glm::vec2 p(requests[i].x, requests[i].y);
+        const glm::vec2 q(std::clamp(p.x, b.x0, b.x1), std::clamp(p.y, b.y0, b.y1));
+        lines_2d.add_segment({p, 0.0f}, Colour{1, 1, 1, 0.5f}, {q, 0.0f}, Colour{1, 1, 1, 0.5f});
+      }
+    }
+  }
+
   void draw_2d() {
     const int w = target.width(), h = target.height();
     gl.Viewport(0, 0, w, h);
@@ -276,6 +343,7 @@ struct FrameRenderer::Impl {
     OverlayLayers layers{backgrounds, lines_2d, markers_2d, labels, text};
     hill.emit(layers, style, settings.hill_layout == HillLayout::split);
     emit_view_labels();
+    emit_satellite_labels();
     const glm::mat4 projection = pixel_projection(w, h);
     const glm::vec2 frame(static_cast<float>(w), static_cast<float>(h));
     backgrounds.draw(label_program, projection, text.atlas());

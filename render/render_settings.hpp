@@ -49,6 +49,10 @@ struct RenderSettings {
   bool night_lights = true;
   // The bright stars behind everything (RenderAssets::star_catalogue).
   bool stars = true;
+  // Labels next to the satellites in the 3D view (render/label_placement.hpp), and lines from
+  // satellite 1 to each other satellite with their distance.
+  bool labels = true;
+  bool links = true;
   // MSAA samples of the draw framebuffer, clamped to GL_MAX_SAMPLES. 1 (no MSAA) is the default:
   // every primitive is anti-aliased in its shader (line and disc edges, glyph coverage, the
   // Earth's limb), and 4x MSAA made llvmpipe 3-4 times slower (render/README.md).

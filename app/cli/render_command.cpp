@@ -45,7 +45,7 @@ namespace {
 struct RenderOptions {
   std::string scenario_path, out, frames_dir, timeseries, size = "1280x720", gl = "automatic";
   std::string layout = "inset", hill_centre = "satellite1", camera = "formation", preset = "veryfast";
-  std::string orbit_rings = "auto", night_lights = "on", stars = "on";
+  std::string orbit_rings = "auto", night_lights = "on", stars = "on", labels = "on", links = "on";
   int fps = 30, crf = 18;
   long long frames = 0;                         // 0: from --duration
   double duration_s = 10.0;                     // video length when --frames is not given
@@ -63,6 +63,8 @@ RenderCheckpointOptions checkpoint_options(const RenderOptions& o, long long fra
   c.orbit_rings = o.orbit_rings;
   c.night_lights = o.night_lights;
   c.stars = o.stars;
+  c.labels = o.labels;
+  c.links = o.links;
   return c;
 }
 
@@ -84,6 +86,8 @@ void adopt_checkpoint_options(RenderOptions& o, const RenderCheckpointOptions& c
   o.orbit_rings = c.orbit_rings;
   o.night_lights = c.night_lights;
   o.stars = c.stars;
+  o.labels = c.labels;
+  o.links = c.links;
 }
 
 render::RenderSettings settings_from(const RenderOptions& o) {
@@ -95,6 +99,8 @@ render::RenderSettings settings_from(const RenderOptions& o) {
   s.orbit_rings = render::orbit_rings_named(o.orbit_rings).value_or(render::OrbitRings::automatic);
   s.night_lights = o.night_lights == "on";
   s.stars = o.stars == "on";
+  s.labels = o.labels == "on";
+  s.links = o.links == "on";
   return s;
 }
 
@@ -430,6 +436,12 @@ void add_render_command(CLI::App& root, int& exit_code) {
       ->capture_default_str()
       ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--stars", o->stars, "the bright stars behind the 3D view: on | off")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--labels", o->labels, "the satellites' names next to them in the 3D view: on | off")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--links", o->links, "lines from satellite 1 to the others with their distance: on | off")
       ->capture_default_str()
       ->check(CLI::IsMember({"on", "off"}));
   cmd->add_flag("--no-overlay", o->no_overlay, "frames without the status and parameter panels");

@@ -32,6 +32,8 @@ void write_render_checkpoint(const std::filesystem::path& out_dir, const RenderC
     w.text(o.orbit_rings);
     w.text(o.night_lights);
     w.text(o.stars);
+    w.text(o.labels);
+    w.text(o.links);
   });
 }
 
@@ -54,6 +56,8 @@ RenderCheckpointState read_render_checkpoint(const std::filesystem::path& out_di
     o.orbit_rings = r.text();
     o.night_lights = r.text();
     o.stars = r.text();
+    o.labels = r.text();
+    o.links = r.text();
   });
   return state;
 }

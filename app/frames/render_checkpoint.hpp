@@ -25,6 +25,8 @@ struct RenderCheckpointOptions {
   std::string orbit_rings = "auto";    // auto | on | off
   std::string night_lights = "on";     // on | off
   std::string stars = "on";            // on | off
+  std::string labels = "on";           // on | off
+  std::string links = "on";            // on | off
 };
 
 struct RenderCheckpointState {

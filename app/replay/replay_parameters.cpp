@@ -27,15 +27,17 @@ constexpr Named kNamed[] = {
     {"view.orbit-rings", ReplayParameterKind::orbit_rings},
     {"view.night-lights", ReplayParameterKind::night_lights},
     {"view.stars", ReplayParameterKind::stars},
+    {"view.labels", ReplayParameterKind::labels},
+    {"view.links", ReplayParameterKind::links},
 };
 
 }  // namespace
 
 const std::vector<std::string>& replay_parameter_names() {
   static const std::vector<std::string> names = {
-      "thrust.epsilon", "thrust.power",     "thruster.K",        "gravity",     "time-scale",
-      "camera.target",  "camera.azimuth",   "camera.elevation",  "camera.zoom", "layout",
-      "hill.centre",    "view.orbit-rings", "view.night-lights", "view.stars"};
+      "thrust.epsilon",    "thrust.power",     "thruster.K",  "gravity",   "time-scale",  "camera.target",
+      "camera.azimuth",    "camera.elevation", "camera.zoom", "layout",    "hill.centre", "view.orbit-rings",
+      "view.night-lights", "view.stars",       "view.labels", "view.links"};
   return names;
 }
 
@@ -77,7 +79,9 @@ const std::vector<std::string>& replay_parameter_words(ReplayParameterKind kind)
     case ReplayParameterKind::hill_centre: return centre;
     case ReplayParameterKind::orbit_rings: return rings;
     case ReplayParameterKind::night_lights:
-    case ReplayParameterKind::stars: return on_off;
+    case ReplayParameterKind::stars:
+    case ReplayParameterKind::labels:
+    case ReplayParameterKind::links: return on_off;
     default: return none;
   }
 }

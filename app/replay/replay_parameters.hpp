@@ -23,6 +23,8 @@ enum class ReplayParameterKind {
   orbit_rings,       // view.orbit-rings: auto | on | off (render/render_settings.hpp)
   night_lights,      // view.night-lights: on | off
   stars,             // view.stars: on | off
+  labels,            // view.labels: on | off
+  links,             // view.links: on | off
 };
 
 struct ReplayParameter {

@@ -94,6 +94,8 @@ void apply_view(const ReplayStatement& s, render::RenderSettings& v) {
       break;
     case ReplayParameterKind::night_lights: v.night_lights = s.value == "on"; break;
     case ReplayParameterKind::stars: v.stars = s.value == "on"; break;
+    case ReplayParameterKind::labels: v.labels = s.value == "on"; break;
+    case ReplayParameterKind::links: v.links = s.value == "on"; break;
     default: break;
   }
 }
@@ -104,7 +106,7 @@ bool is_view(const std::string& name) {
          k == ReplayParameterKind::camera_elevation || k == ReplayParameterKind::camera_zoom ||
          k == ReplayParameterKind::layout || k == ReplayParameterKind::hill_centre ||
          k == ReplayParameterKind::orbit_rings || k == ReplayParameterKind::night_lights ||
-         k == ReplayParameterKind::stars;
+         k == ReplayParameterKind::stars || k == ReplayParameterKind::labels || k == ReplayParameterKind::links;
 }
 
 bool is_sim(const std::string& name) {
