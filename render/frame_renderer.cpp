@@ -167,24 +167,13 @@ struct FrameRenderer::Impl {
   // A trail as its Hermite segments, each cut into pieces of at most kTrailPiecePx on screen (a
   // 2-degree segment spans the whole view in the formation camera), so that it reads as a curve.
   void add_trail(const OrbitTrail& trail, const Rgb8& rgb, const glm::mat4& vp) {
-    constexpr float kTrailPiecePx = 6.0f;
-    constexpr int kMaxPieces = 64;
     const auto& vertices = trail.vertices();
     const auto colour_at = [&](double t) {
       return to_colour(rgb, trail_opacity * static_cast<float>(trail.freshness(t)));
     };
-    const auto pixel_of = [&](const glm::vec3& p, glm::vec2& out) {
-      const glm::vec4 c = vp * glm::vec4(p, 1.0f);
-      if (c.w <= 0.0f) return false;
-      out = glm::vec2(c.x / c.w, c.y / c.w) * 0.5f * size_of(view);
-      return true;
-    };
     for (std::size_t i = 1; i < vertices.size(); ++i) {
       const glm::vec3 a = camera->relative(vertices[i - 1].r), b = camera->relative(vertices[i].r);
-      glm::vec2 pa, pb;
-      int pieces = kMaxPieces;  // a segment reaching behind the camera: the finest cut
-      if (pixel_of(a, pa) && pixel_of(b, pb))
-        pieces = std::clamp(static_cast<int>(std::ceil(glm::length(pb - pa) / kTrailPiecePx)), 1, kMaxPieces);
+      const int pieces = pieces_on_screen(a, b, vp);
       glm::vec3 from = a;
       Colour from_colour = colour_at(vertices[i - 1].t_tu);
       for (int j = 1; j <= pieces; ++j) {
@@ -211,15 +200,39 @@ struct FrameRenderer::Impl {
     return frame_span_tu > kOrbitRingsFrameFraction * units::two_pi * std::pow(a, 1.5);
   }
 
-  void add_orbit_ring(const Vec3& r, const Vec3& v, const Rgb8& rgb) {
+  // The ring's segments, each cut like a trail's so that the ellipse reads as a curve when the
+  // camera is close to it.
+  void add_orbit_ring(const Vec3& r, const Vec3& v, const Rgb8& rgb, const glm::mat4& vp) {
     constexpr float kBaseOpacity = 0.22f;
-    const std::vector<Vec3> ring = osculating_ring(r, v);
-    for (std::size_t i = 0; i < ring.size(); ++i) {
-      const std::size_t j = (i + 1) % ring.size();
-      const double f0 = static_cast<double>(i) / ring.size(), f1 = static_cast<double>(i + 1) / ring.size();
-      lines_3d.add_segment(camera->relative(ring[i]), to_colour(rgb, ring_opacity(f0, kBaseOpacity, trail_opacity)),
-                           camera->relative(ring[j]), to_colour(rgb, ring_opacity(f1, kBaseOpacity, trail_opacity)));
+    const std::optional<OsculatingEllipse> el = osculating_ellipse(r, v);
+    if (!el) return;
+    const double step = 2.0 * units::pi / el->points;
+    const auto colour_at = [&](double f) { return to_colour(rgb, ring_opacity(f, kBaseOpacity, trail_opacity)); };
+    for (int i = 0; i < el->points; ++i) {
+      const double e0 = el->start_rad + step * i;
+      const glm::vec3 a = camera->relative(el->at(e0)), b = camera->relative(el->at(e0 + step));
+      const int pieces = pieces_on_screen(a, b, vp);
+      glm::vec3 from = a;
+      for (int j = 1; j <= pieces; ++j) {
+        const double s = static_cast<double>(j) / pieces;
+        const glm::vec3 to = j == pieces ? b : camera->relative(el->at(e0 + s * step));
+        lines_3d.add_segment(from, colour_at((i + (j - 1.0) / pieces) / el->points), to,
+                             colour_at((i + s) / el->points));
+        from = to;
+      }
     }
+  }
+
+  // How many pieces a segment from a to b (eye-relative) is cut into: at most kTrailPiecePx on
+  // screen each, the finest where it reaches behind the camera.
+  int pieces_on_screen(const glm::vec3& a, const glm::vec3& b, const glm::mat4& vp) const {
+    constexpr float kTrailPiecePx = 6.0f;
+    constexpr int kMaxPieces = 64;
+    const glm::vec4 ca = vp * glm::vec4(a, 1.0f), cb = vp * glm::vec4(b, 1.0f);
+    if (ca.w <= 0.0f || cb.w <= 0.0f) return kMaxPieces;
+    const glm::vec2 half = 0.5f * size_of(view);
+    const glm::vec2 pa = glm::vec2(ca.x / ca.w, ca.y / ca.w) * half, pb = glm::vec2(cb.x / cb.w, cb.y / cb.w) * half;
+    return std::clamp(static_cast<int>(std::ceil(glm::length(pb - pa) / kTrailPiecePx)), 1, kMaxPieces);
   }
 
   void draw_3d() {
@@ -241,7 +254,7 @@ struct FrameRenderer::Impl {
     lines_3d.clear();
     if (rings_shown())
       for (std::size_t k = 0; k < current.r.size(); ++k)
-        add_orbit_ring(current.r[k], current.v[k], satellite_colour(k));
+        add_orbit_ring(current.r[k], current.v[k], satellite_colour(k), vp);
     for (std::size_t k = 0; k < trails_3d.size(); ++k) add_trail(trails_3d[k], satellite_colour(k), vp);
     if (settings.links)
       for (std::size_t k = 1; k < current.r.size(); ++k)
@@ -299,6 +312,8 @@ struct FrameRenderer::Impl {
     std::vector<Colour> colours;
     for (std::size_t k = 0; k < current.r.size(); ++k) {
       at[k] = visible_pixel(current.r[k]);
+      // Under the inset Hill panel a satellite is not seen, so it is not named there either.
+      if (at[k] && settings.hill_layout == HillLayout::inset && panel.contains(at[k]->x, at[k]->y)) at[k].reset();
       if (at[k]) markers.push_back({at[k]->x, at[k]->y, 0, 0});
     }
     const auto request = [&](glm::vec2 p, std::string label, Colour colour) {

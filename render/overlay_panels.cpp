@@ -153,7 +153,13 @@ void status_window(const Snapshot& snapshot, const ThetaHistory& history, const 
 
   ImGui::Text("%s TT", format_epoch(epoch_plus_tu(snapshot.epoch, snapshot.t_tu), 0).c_str());
   ImGui::Text("t = %.2f tu = %.3f d", snapshot.t_tu, units::tu_to_days(snapshot.t_tu));
-  ImGui::Text("time-scale %.3g%s", controls.time_scale, symbols.times);
+  if (history.paused()) {
+    // A pause: the time stands still whatever the time-scale says.
+    ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "paused (time-scale %.3g%s)", controls.time_scale,
+                       symbols.times);
+  } else {
+    ImGui::Text("time-scale %.3g%s", controls.time_scale, symbols.times);
+  }
 
   const std::string theta_header = std::string(symbols.theta) + " (" + symbols.degree + ")";
   const std::string delta_header = std::string(symbols.delta) + " (km)";

@@ -15,6 +15,8 @@ ThetaHistory::ThetaHistory(std::size_t capacity) : capacity_(capacity) {
 
 void ThetaHistory::push(const Snapshot& snapshot) {
   const bool restart = size_ == 0 || snapshot.pairs.size() != series_.size() || snapshot.t_tu < last_t_tu_;
+  paused_ = !restart && snapshot.t_tu == last_t_tu_;
+  if (paused_) return;
   if (restart) {
     series_.assign(snapshot.pairs.size(), std::vector<float>(capacity_, 0.0f));
     size_ = next_ = 0;

@@ -13,8 +13,11 @@ class ThetaHistory {
   explicit ThetaHistory(std::size_t capacity);  // capacity >= 2, else std::invalid_argument
 
   // Appends theta of every pair of `snapshot`. A snapshot earlier than the previous one, or with
-  // another number of pairs, starts the history afresh.
+  // another number of pairs, starts the history afresh; one at the same time as the previous (a
+  // pause) adds nothing, so a pause draws no flat line, and marks the history paused.
   void push(const Snapshot& snapshot);
+  // Whether the last snapshot pushed was at the time of the one before it.
+  bool paused() const { return paused_; }
 
   std::size_t pairs() const { return series_.size(); }
   std::size_t size() const { return size_; }  // samples held, <= capacity
@@ -33,6 +36,7 @@ class ThetaHistory {
   std::vector<std::vector<float>> series_;
   std::vector<double> times_tu_;
   double first_t_tu_ = 0.0, last_t_tu_ = 0.0;
+  bool paused_ = false;
 };
 
 }  // namespace ff::render
