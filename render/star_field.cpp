@@ -62,11 +62,12 @@ StarField::StarField(const GlApi& gl, const std::vector<Star>& stars) : mesh_(gl
   std::vector<float> vertices;
   vertices.reserve(stars.size() * 5);
   for (const Star& s : stars) {
+    if (s.magnitude > kLimitingMagnitude) continue;
     const StarLook look = star_look(s.magnitude);
     vertices.insert(vertices.end(), {static_cast<float>(s.direction.x()), static_cast<float>(s.direction.y()),
                                      static_cast<float>(s.direction.z()), look.radius_px, look.brightness});
   }
-  count_ = static_cast<int>(stars.size());
+  count_ = static_cast<int>(vertices.size() / 5);
   if (count_ > 0) mesh_.upload(vertices, GL_STATIC_DRAW);
 }
 

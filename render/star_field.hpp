@@ -34,8 +34,13 @@ struct StarLook {
 };
 StarLook star_look(double magnitude);
 
+// The faintest stars drawn: the 2887 of magnitude 5.5 or brighter. The fainter half of the
+// catalogue would be dots of 12 % brightness that cost a llvmpipe frame about 2 ms more.
+inline constexpr double kLimitingMagnitude = 5.5;
+
 class StarField {
  public:
+  // Keeps the stars up to kLimitingMagnitude.
   StarField(const GlApi& gl, const std::vector<Star>& stars);
   bool empty() const { return count_ == 0; }
   // scale: the frame's size relative to 720 lines (discs and brightness keep their look).
