@@ -247,7 +247,7 @@ struct FrameRenderer::Impl {
       stars.draw(star_program, vp, size_of(view), static_cast<float>(settings.height_px) / 720.0f);
       gl.Enable(GL_DEPTH_TEST);
     }
-    draw_earth(vp);
+    if (settings.earth) draw_earth(vp);
 
     // Trails and markers are tested against the Earth but do not hide one another.
     gl.DepthMask(GL_FALSE);

@@ -53,6 +53,8 @@ struct RenderSettings {
   // satellite 1 to each other satellite with their distance.
   bool labels = true;
   bool links = true;
+  // The Earth itself (off only to time the other layers: `formflight bench render --layers`).
+  bool earth = true;
   // MSAA samples of the draw framebuffer, clamped to GL_MAX_SAMPLES. 1 (no MSAA) is the default:
   // every primitive is anti-aliased in its shader (line and disc edges, glyph coverage, the
   // Earth's limb), and 4x MSAA made llvmpipe 3-4 times slower (render/README.md).

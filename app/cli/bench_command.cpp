@@ -50,7 +50,28 @@ struct BenchOptions {
   std::string what, size, gl = "automatic";
   long long frames = 150;
   int encoder_threads = kEncoderThreads;
-  bool peer = false, sequential = false, no_overlay = false;
+  bool peer = false, sequential = false, no_overlay = false, layers = false;
+};
+
+// A layer of the picture that --layers times by rendering without it.
+struct BenchLayer {
+  const char* name;
+  void (*off)(render::RenderSettings&);
+  bool overlay = false;  // the layer is the ImGui overlay
+};
+
+const BenchLayer kBenchLayers[] = {
+    {"stars", [](render::RenderSettings& s) { s.stars = false; }},
+    {"Earth", [](render::RenderSettings& s) { s.earth = false; }},
+    {"night lights", [](render::RenderSettings& s) { s.night_lights = false; }},
+    {"orbit rings", [](render::RenderSettings& s) { s.orbit_rings = render::OrbitRings::off; }},
+    {"trails", [](render::RenderSettings& s) { s.trail_length_tu = 0.0; }},
+    {"labels and links",
+     [](render::RenderSettings& s) {
+       s.labels = false;
+       s.links = false;
+     }},
+    {"overlay", [](render::RenderSettings&) {}, true},
 };
 
 double peak_rss_mb() {
@@ -79,10 +100,12 @@ class TempFolder {
 };
 
 PipelineStats render_once(const SimulationSetup& setup, const BenchOptions& o, int width, int height,
-                          const std::filesystem::path& video_path) {
+                          const std::filesystem::path& video_path, const BenchLayer* without = nullptr) {
   render::RenderSettings settings;
   settings.width_px = width;
   settings.height_px = height;
+  if (without) without->off(settings);
+  const bool with_overlay = !o.no_overlay && !(without && without->overlay);
   auto context = render::make_gl_context(render::parse_gl_backend(o.gl), width, height);
   render::FrameRenderer renderer(*context, settings, render::default_render_assets());
   VideoWriter video(video_path, width, height, FrameRate(kBenchFps), kBenchCrf, "veryfast", o.encoder_threads);
@@ -96,7 +119,7 @@ PipelineStats render_once(const SimulationSetup& setup, const BenchOptions& o, i
   RenderPipeline pipeline(producer, renderer, video, options);
   // The full picture includes the overlay, as `formflight render` draws it by default.
   std::unique_ptr<render::Overlay> overlay;
-  if (!o.no_overlay) {
+  if (with_overlay) {
     const double time_scale = kBenchTimePerFrameTu * units::time_unit_s * kBenchFps;
     overlay = std::make_unique<render::Overlay>(
         *context, render::OverlaySettings{width, height, static_cast<double>(kBenchFps), time_scale},
@@ -141,6 +164,23 @@ std::optional<double> run_peer(const std::string& python, const std::filesystem:
   return fps;
 }
 
+// Each layer's cost: the frame without it against the full frame, in CPU time per frame (what
+// the layer costs the machine) and in wall time per frame (what it costs the frame rate).
+void time_layers(const SimulationSetup& setup, const BenchOptions& o, int width, int height,
+                 const std::filesystem::path& video_path, const PipelineStats& all) {
+  const auto per_frame_ms = [](double seconds, long long frames) {
+    return frames > 0 ? 1e3 * seconds / static_cast<double>(frames) : 0.0;
+  };
+  for (const BenchLayer& layer : kBenchLayers) {
+    const PipelineStats without = render_once(setup, o, width, height, video_path, &layer);
+    std::printf("  layer %-16s CPU %+6.2f ms/frame, wall %+6.2f ms/frame (%.1f fps without it)\n", layer.name,
+                per_frame_ms(all.cpu_s, all.frames) - per_frame_ms(without.cpu_s, without.frames),
+                per_frame_ms(all.wall_s, all.frames) - per_frame_ms(without.wall_s, without.frames),
+                without.wall_s > 0 ? static_cast<double>(without.frames) / without.wall_s : 0.0);
+    std::fflush(stdout);
+  }
+}
+
 int bench_render(const BenchOptions& o) {
   std::vector<std::pair<int, int>> sizes = {{1280, 720}, {1920, 1080}};
   if (!o.size.empty()) {
@@ -182,6 +222,7 @@ int bench_render(const BenchOptions& o) {
       const double fps = stats.wall_s > 0 ? static_cast<double>(stats.frames) / stats.wall_s : 0.0;
       std::printf("%dx%d: %.1f fps, peak RSS %.0f MB\n  %s\n", width, height, fps, peak_rss_mb(),
                   format_stats(stats).c_str());
+      if (o.layers) time_layers(setup, o, width, height, folder.path() / "bench.mp4", stats);
       if (!python.empty()) {
         const auto peer_fps =
             run_peer(python, peer_script, width, height, o.frames, o.encoder_threads, folder.path() / "peer.mp4");
@@ -220,6 +261,9 @@ void add_bench_command(CLI::App& root, int& exit_code) {
       ->check(CLI::IsMember({"osmesa", "egl", "automatic"}));
   render->add_flag("--sequential", o->sequential, "the reference loop: draw and encode on one thread");
   render->add_flag("--no-overlay", o->no_overlay, "measure without the ImGui overlay");
+  render->add_flag("--layers", o->layers,
+                   "also time each layer of the picture (stars, Earth, night lights, orbit rings, trails, labels and "
+                   "links, overlay) by rendering without it");
   render->add_flag("--peer", o->peer, "also time the matplotlib + ffmpeg peer (bench/peers/matplotlib_animation.py)");
   render->callback([o, &exit_code] { exit_code = bench_render(*o); });
   add_bench_propagate_command(*bench, exit_code);
