@@ -53,6 +53,17 @@ struct KeptSamples {
   std::size_t first = 0, last = 0, stride = 1;
   std::size_t size() const { return (last - first) / stride + 1 + ((last - first) % stride != 0 ? 1 : 0); }
   std::size_t operator[](std::size_t m) const { return std::min(first + m * stride, last); }
+  // Cesium's window of `points` kept samples for a time after kept sample j: from
+  // j - floor((points - 1) / 2), pushed inward at the ends. Returns its first kept sample.
+  std::size_t window_start(std::size_t j, std::size_t points) const {
+    const std::size_t back = (points - 1) / 2;
+    return std::min(j >= back ? j - back : 0, size() - points);
+  }
+  // Whether the window from kept sample `from` spans (points - 1) steps of `step` run samples (its
+  // weights then depend only on the offset from its first sample).
+  bool even_window(std::size_t from, std::size_t points, std::size_t step) const {
+    return (*this)[from + points - 1] - (*this)[from] == step * (points - 1);
+  }
 };
 
 // One interval of a satellite's position: its run samples [first, last] (the interval's times)
@@ -113,11 +124,9 @@ double lagrange_error_km(const Trajectory& tr, std::size_t k, const KeptSamples&
   for (std::size_t i = lo; i <= hi; ++i) {
     while (j + 1 < kept.size() && kept[j + 1] <= i) ++j;
     if (kept[j] == i) continue;  // Cesium returns a sample as it is
-    const std::size_t back = (points - 1) / 2;
-    std::size_t first = j >= back ? j - back : 0;
-    first = std::min(first, kept.size() - points);
+    const std::size_t first = kept.window_start(j, points);
     const std::vector<double>* w = &direct;
-    if (kept[first + points - 1] - kept[first] == stride * (points - 1)) {
+    if (kept.even_window(first, points, stride)) {
       std::vector<double>& slot = cached[i - kept[first]];
       if (slot.empty()) weights_of(first, i, slot);
       w = &slot;
@@ -169,11 +178,9 @@ double hermite_error_km(const Trajectory& tr, std::size_t k, const KeptSamples& 
   for (std::size_t i = lo; i <= hi; ++i) {
     while (j + 1 < kept.size() && kept[j + 1] <= i) ++j;
     if (kept[j] == i) continue;  // Cesium returns a sample as it is
-    const std::size_t back = (points - 1) / 2;
-    std::size_t first = j >= back ? j - back : 0;
-    first = std::min(first, kept.size() - points);
+    const std::size_t first = kept.window_start(j, points);
     const Weights* w = &direct;
-    if (kept[first + points - 1] - kept[first] == stride * (points - 1)) {
+    if (kept.even_window(first, points, stride)) {
       Weights& slot = cached[i - kept[first]];
       if (slot.h.empty()) weights_of(first, i, slot);
       w = &slot;
