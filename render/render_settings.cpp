@@ -18,6 +18,22 @@ std::optional<OrbitRings> orbit_rings_named(std::string_view name) {
   return std::nullopt;
 }
 
+std::span<const ViewSwitch> view_switches() {
+  static constexpr ViewSwitch kSwitches[] = {
+      {"night-lights", &ViewLayers::night_lights, "city lights on the Earth's night side"},
+      {"stars", &ViewLayers::stars, "the bright stars behind the 3D view"},
+      {"labels", &ViewLayers::labels, "the satellites' names next to them in the 3D view"},
+      {"links", &ViewLayers::links, "lines from satellite 1 to the others with their distance"},
+  };
+  return kSwitches;
+}
+
+const ViewSwitch* find_view_switch(std::string_view word) {
+  for (const ViewSwitch& s : view_switches())
+    if (word == s.word) return &s;
+  return nullptr;
+}
+
 RenderAssets default_render_assets() {
   return {FORMFLIGHT_SHADER_DIR, "/usr/share/xplanet/images/earth.jpg",
           "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", "/usr/share/xplanet/images/night.jpg",

@@ -2,6 +2,7 @@
 // What a frame shows and where the renderer finds its files.
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string_view>
 
 namespace ff::render {
@@ -25,7 +26,35 @@ inline constexpr double kOrbitRingsFrameFraction = 0.05;
 const char* orbit_rings_name(OrbitRings rings);
 std::optional<OrbitRings> orbit_rings_named(std::string_view name);
 
-struct RenderSettings {
+// The layers a person turns on and off: render options, replay parameters (view.NAME) and render
+// checkpoints hold them as they are here.
+struct ViewLayers {
+  OrbitRings orbit_rings = OrbitRings::automatic;
+  // City lights on the night hemisphere (RenderAssets::night_lights), fading in across the
+  // terminator's twilight band.
+  bool night_lights = true;
+  // The bright stars behind everything (RenderAssets::star_catalogue).
+  bool stars = true;
+  // Labels next to the satellites in the 3D view (render/label_placement.hpp), and lines from
+  // satellite 1 to each other satellite with their distance.
+  bool labels = true;
+  bool links = true;
+};
+
+// An on/off layer by its word: `--WORD on|off` in render, `view.WORD` in replays.
+struct ViewSwitch {
+  const char* word;  // "night-lights"
+  bool ViewLayers::*layer;
+  const char* what;  // for --help and the docs
+};
+// Every on/off layer, in the order checkpoints keep them (orbit rings, which also take "auto",
+// come first and are not among them).
+std::span<const ViewSwitch> view_switches();
+// The switch named `word`, or nullptr.
+const ViewSwitch* find_view_switch(std::string_view word);
+inline const char* on_off(bool on) { return on ? "on" : "off"; }
+
+struct RenderSettings : ViewLayers {
   int width_px = 1280;  // frame size; checked against the GL context's limits
   int height_px = 720;
   HillLayout hill_layout = HillLayout::inset;
@@ -43,16 +72,6 @@ struct RenderSettings {
   // How far back in time the trails reach (tu), >= 0; 0 draws no trails. The default is about one
   // orbit at 7000 km (2 pi a^1.5 = 7.27 tu).
   double trail_length_tu = 7.3;
-  OrbitRings orbit_rings = OrbitRings::automatic;
-  // City lights on the night hemisphere (RenderAssets::night_lights), fading in across the
-  // terminator's twilight band.
-  bool night_lights = true;
-  // The bright stars behind everything (RenderAssets::star_catalogue).
-  bool stars = true;
-  // Labels next to the satellites in the 3D view (render/label_placement.hpp), and lines from
-  // satellite 1 to each other satellite with their distance.
-  bool labels = true;
-  bool links = true;
   // The Earth itself (off only to time the other layers: `formflight bench render --layers`).
   bool earth = true;
   // MSAA samples of the draw framebuffer, clamped to GL_MAX_SAMPLES. 1 (no MSAA) is the default:

@@ -17,6 +17,7 @@
 
 #include "app/cli/commands.hpp"
 #include "app/cli/long_command.hpp"
+#include "app/cli/view_layer_options.hpp"
 #include "app/frames/frame_sink.hpp"
 #include "app/frames/frame_size.hpp"
 #include "app/frames/png_sequence_writer.hpp"
@@ -45,7 +46,7 @@ namespace {
 struct RenderOptions {
   std::string scenario_path, out, frames_dir, timeseries, size = "1280x720", gl = "automatic";
   std::string layout = "inset", hill_centre = "satellite1", camera = "formation", preset = "veryfast";
-  std::string orbit_rings = "auto", night_lights = "on", stars = "on", labels = "on", links = "on";
+  render::ViewLayers layers;
   int fps = 30, crf = 18;
   long long frames = 0;                         // 0: from --duration
   double duration_s = 10.0;                     // video length when --frames is not given
@@ -58,14 +59,8 @@ struct RenderOptions {
 // The options a checkpoint keeps, as resolved (frames and time per frame as numbers, so that a
 // resume computes the same frame times bit for bit).
 RenderCheckpointOptions checkpoint_options(const RenderOptions& o, long long frames, double time_per_frame_tu) {
-  RenderCheckpointOptions c{o.scenario_path, o.size,   o.fps, frames,       time_per_frame_tu, o.layout,
-                            o.hill_centre,   o.camera, o.gl,  o.no_overlay, o.frames_dir,      o.timeseries};
-  c.orbit_rings = o.orbit_rings;
-  c.night_lights = o.night_lights;
-  c.stars = o.stars;
-  c.labels = o.labels;
-  c.links = o.links;
-  return c;
+  return {o.scenario_path, o.size, o.fps,        frames,       time_per_frame_tu, o.layout, o.hill_centre,
+          o.camera,        o.gl,   o.no_overlay, o.frames_dir, o.timeseries,      o.layers};
 }
 
 // A resume renders what the checkpoint describes: its options replace the command line's.
@@ -83,11 +78,7 @@ void adopt_checkpoint_options(RenderOptions& o, const RenderCheckpointOptions& c
   o.no_overlay = c.no_overlay;
   o.frames_dir = c.frames_dir;
   o.timeseries = c.timeseries;
-  o.orbit_rings = c.orbit_rings;
-  o.night_lights = c.night_lights;
-  o.stars = c.stars;
-  o.labels = c.labels;
-  o.links = c.links;
+  o.layers = c.layers;
 }
 
 render::RenderSettings settings_from(const RenderOptions& o) {
@@ -96,11 +87,7 @@ render::RenderSettings settings_from(const RenderOptions& o) {
   s.hill_layout = o.layout == "split" ? render::HillLayout::split : render::HillLayout::inset;
   s.hill_centre = o.hill_centre == "barycentre" ? render::HillCentre::barycentre : render::HillCentre::satellite1;
   s.camera_target = o.camera == "earth" ? render::CameraTarget::earth : render::CameraTarget::formation;
-  s.orbit_rings = render::orbit_rings_named(o.orbit_rings).value_or(render::OrbitRings::automatic);
-  s.night_lights = o.night_lights == "on";
-  s.stars = o.stars == "on";
-  s.labels = o.labels == "on";
-  s.links = o.links == "on";
+  static_cast<render::ViewLayers&>(s) = o.layers;
   return s;
 }
 
@@ -427,23 +414,7 @@ void add_render_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--camera", o->camera, "formation | earth")
       ->capture_default_str()
       ->check(CLI::IsMember({"formation", "earth"}));
-  cmd->add_option("--orbit-rings", o->orbit_rings,
-                  "each satellite's osculating orbit as a ring: auto (when a frame spans more than 5 % of an orbit) | "
-                  "on | off")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"auto", "on", "off"}));
-  cmd->add_option("--night-lights", o->night_lights, "city lights on the Earth's night side: on | off")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"on", "off"}));
-  cmd->add_option("--stars", o->stars, "the bright stars behind the 3D view: on | off")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"on", "off"}));
-  cmd->add_option("--labels", o->labels, "the satellites' names next to them in the 3D view: on | off")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"on", "off"}));
-  cmd->add_option("--links", o->links, "lines from satellite 1 to the others with their distance: on | off")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"on", "off"}));
+  add_view_layer_options(*cmd, o->layers);
   cmd->add_flag("--no-overlay", o->no_overlay, "frames without the status and parameter panels");
   cmd->add_flag("--quiet", o->quiet, "no progress output");
   cmd->add_flag("--stats", o->stats, "print the frame rate and the time per frame of each stage");

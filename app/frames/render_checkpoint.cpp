@@ -7,6 +7,31 @@
 
 namespace ff {
 
+namespace {
+
+// As their option words ("auto", "on", "off"), so that a checkpoint reads as the command line did.
+void write_layers(StateWriter& w, const render::ViewLayers& layers) {
+  w.text(render::orbit_rings_name(layers.orbit_rings));
+  for (const render::ViewSwitch& s : render::view_switches()) w.text(render::on_off(layers.*s.layer));
+}
+
+render::ViewLayers read_layers(StateReader& r) {
+  render::ViewLayers layers;
+  const std::string rings = r.text();
+  const std::optional<render::OrbitRings> named = render::orbit_rings_named(rings);
+  if (!named) throw CheckpointError("the checkpoint names no orbit-rings setting: '" + rings + "'");
+  layers.orbit_rings = *named;
+  for (const render::ViewSwitch& s : render::view_switches()) {
+    const std::string word = r.text();
+    if (word != "on" && word != "off")
+      throw CheckpointError(std::string("the checkpoint's ") + s.word + " is '" + word + "', not on or off");
+    layers.*s.layer = word == "on";
+  }
+  return layers;
+}
+
+}  // namespace
+
 std::uint64_t render_input_hash(const std::filesystem::path& scenario_path, const SimulationSetup& setup) {
   std::vector<std::filesystem::path> files = {scenario_path};
   if (!setup.gravity.field_path.empty()) files.emplace_back(setup.gravity.field_path);
@@ -29,11 +54,7 @@ void write_render_checkpoint(const std::filesystem::path& out_dir, const RenderC
     w.flag(o.no_overlay);
     w.text(o.frames_dir);
     w.text(o.timeseries);
-    w.text(o.orbit_rings);
-    w.text(o.night_lights);
-    w.text(o.stars);
-    w.text(o.labels);
-    w.text(o.links);
+    write_layers(w, o.layers);
   });
 }
 
@@ -53,11 +74,7 @@ RenderCheckpointState read_render_checkpoint(const std::filesystem::path& out_di
     o.no_overlay = r.flag();
     o.frames_dir = r.text();
     o.timeseries = r.text();
-    o.orbit_rings = r.text();
-    o.night_lights = r.text();
-    o.stars = r.text();
-    o.labels = r.text();
-    o.links = r.text();
+    o.layers = read_layers(r);
   });
   return state;
 }

@@ -1,7 +1,7 @@
 #pragma once
 // Checkpoints of `formflight render` into a PNG folder (docs/RELIABILITY.md, "Other commands"):
 // DIR/checkpoint.ffck holds the options that shape the output (scenario, size, frame rate, frame
-// count and time per frame as resolved, Hill layout and centre, camera, overlay, GL back-end,
+// count and time per frame as resolved, Hill layout and centre, camera, layers, overlay, GL back-end,
 // --frames-dir and --timeseries) and the frames on disk with their image hashes
 // (app/frames/frames_checkpoint.hpp). The input hash covers the scenario and, with harmonics, the
 // gravity field file, so that a changed input is refused.
@@ -10,6 +10,7 @@
 #include <string>
 
 #include "app/frames/frames_checkpoint.hpp"
+#include "render/render_settings.hpp"
 #include "sim/simulation.hpp"
 
 namespace ff {
@@ -22,11 +23,7 @@ struct RenderCheckpointOptions {
   std::string layout, hill_centre, camera, gl;
   bool no_overlay = false;
   std::string frames_dir, timeseries;  // "" = none
-  std::string orbit_rings = "auto";    // auto | on | off
-  std::string night_lights = "on";     // on | off
-  std::string stars = "on";            // on | off
-  std::string labels = "on";           // on | off
-  std::string links = "on";            // on | off
+  render::ViewLayers layers;
 };
 
 struct RenderCheckpointState {

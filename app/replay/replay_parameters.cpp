@@ -25,25 +25,29 @@ constexpr Named kNamed[] = {
     {"layout", ReplayParameterKind::layout},
     {"hill.centre", ReplayParameterKind::hill_centre},
     {"view.orbit-rings", ReplayParameterKind::orbit_rings},
-    {"view.night-lights", ReplayParameterKind::night_lights},
-    {"view.stars", ReplayParameterKind::stars},
-    {"view.labels", ReplayParameterKind::labels},
-    {"view.links", ReplayParameterKind::links},
 };
+
+constexpr std::string_view kViewPrefix = "view.";
 
 }  // namespace
 
 const std::vector<std::string>& replay_parameter_names() {
-  static const std::vector<std::string> names = {
-      "thrust.epsilon",    "thrust.power",     "thruster.K",  "gravity",   "time-scale",  "camera.target",
-      "camera.azimuth",    "camera.elevation", "camera.zoom", "layout",    "hill.centre", "view.orbit-rings",
-      "view.night-lights", "view.stars",       "view.labels", "view.links"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out = {"thrust.epsilon", "thrust.power",  "thruster.K",     "gravity",
+                                    "time-scale",     "camera.target", "camera.azimuth", "camera.elevation",
+                                    "camera.zoom",    "layout",        "hill.centre",    "view.orbit-rings"};
+    for (const render::ViewSwitch& s : render::view_switches()) out.push_back(std::string(kViewPrefix) + s.word);
+    return out;
+  }();
   return names;
 }
 
 std::optional<ReplayParameter> find_replay_parameter(std::string_view name) {
   for (const Named& n : kNamed)
     if (name == n.name) return ReplayParameter{n.kind, 0};
+  if (name.substr(0, kViewPrefix.size()) == kViewPrefix)
+    if (const render::ViewSwitch* s = render::find_view_switch(name.substr(kViewPrefix.size())))
+      return ReplayParameter{ReplayParameterKind::view_switch, 0, s};
   constexpr std::string_view prefix = "thruster.";
   if (name.substr(0, prefix.size()) == prefix) {
     const std::string_view digits = name.substr(prefix.size());
@@ -78,10 +82,7 @@ const std::vector<std::string>& replay_parameter_words(ReplayParameterKind kind)
     case ReplayParameterKind::layout: return layout;
     case ReplayParameterKind::hill_centre: return centre;
     case ReplayParameterKind::orbit_rings: return rings;
-    case ReplayParameterKind::night_lights:
-    case ReplayParameterKind::stars:
-    case ReplayParameterKind::labels:
-    case ReplayParameterKind::links: return on_off;
+    case ReplayParameterKind::view_switch: return on_off;
     default: return none;
   }
 }

@@ -6,6 +6,8 @@
 #include <string_view>
 #include <vector>
 
+#include "render/render_settings.hpp"
+
 namespace ff {
 
 enum class ReplayParameterKind {
@@ -21,15 +23,13 @@ enum class ReplayParameterKind {
   layout,            // inset | split
   hill_centre,       // satellite1 | barycentre
   orbit_rings,       // view.orbit-rings: auto | on | off (render/render_settings.hpp)
-  night_lights,      // view.night-lights: on | off
-  stars,             // view.stars: on | off
-  labels,            // view.labels: on | off
-  links,             // view.links: on | off
+  view_switch,       // view.WORD for each render::view_switches() entry: on | off
 };
 
 struct ReplayParameter {
   ReplayParameterKind kind;
-  int satellite = 0;  // thruster: 1-based
+  int satellite = 0;                          // thruster: 1-based
+  const render::ViewSwitch* layer = nullptr;  // view_switch
 };
 
 // The documented names, for messages ("thruster.K" stands for thruster.1, thruster.2, ...).

@@ -92,10 +92,7 @@ void apply_view(const ReplayStatement& s, render::RenderSettings& v) {
     case ReplayParameterKind::orbit_rings:
       v.orbit_rings = render::orbit_rings_named(s.value).value_or(render::OrbitRings::automatic);
       break;
-    case ReplayParameterKind::night_lights: v.night_lights = s.value == "on"; break;
-    case ReplayParameterKind::stars: v.stars = s.value == "on"; break;
-    case ReplayParameterKind::labels: v.labels = s.value == "on"; break;
-    case ReplayParameterKind::links: v.links = s.value == "on"; break;
+    case ReplayParameterKind::view_switch: v.*p.layer->layer = s.value == "on"; break;
     default: break;
   }
 }
@@ -105,8 +102,7 @@ bool is_view(const std::string& name) {
   return k == ReplayParameterKind::camera_target || k == ReplayParameterKind::camera_azimuth ||
          k == ReplayParameterKind::camera_elevation || k == ReplayParameterKind::camera_zoom ||
          k == ReplayParameterKind::layout || k == ReplayParameterKind::hill_centre ||
-         k == ReplayParameterKind::orbit_rings || k == ReplayParameterKind::night_lights ||
-         k == ReplayParameterKind::stars || k == ReplayParameterKind::labels || k == ReplayParameterKind::links;
+         k == ReplayParameterKind::orbit_rings || k == ReplayParameterKind::view_switch;
 }
 
 bool is_sim(const std::string& name) {
@@ -197,7 +193,8 @@ struct ReplayPlay {
         o(options),
         result(out),
         h(timeline.script.header),
-        recorder({h.scenario, h.width_px, h.height_px, h.fps, h.overlay, tl.initial_time_per_frame_tu, tl.frames}),
+        recorder({h.scenario, h.width_px, h.height_px, h.fps, h.overlay, tl.initial_time_per_frame_tu, tl.frames,
+                  std::nullopt}),
         state(ReplayParameterState::of(tl.setup.thrust, tl.setup.gravity, tl.setup.initial.size())),
         clock(tl.clock),
         scales(tl.time_scale) {

@@ -289,7 +289,7 @@ TEST(ReplayParser, IncludeCyclesAreErrors) {
 // What the recorder writes reads back as the same statements, and written again is the same text.
 TEST(ReplayParser, RecorderTextReadsBackTheSame) {
   TempDir dir;
-  ReplayRecorder recorder({dir / "scenarios" / "s.toml", 320, 180, 30, true, 0.125, 50});
+  ReplayRecorder recorder({dir / "scenarios" / "s.toml", 320, 180, 30, true, 0.125, 50, std::nullopt});
   recorder.statement(0, "chapter \"A \\\"quoted\\\" title\"");
   recorder.statement(3, "set thrust.epsilon 2e-06");
   recorder.applied(3, "thrust.epsilon", "2e-06");
@@ -315,7 +315,8 @@ TEST(ReplayParser, RecorderTextReadsBackTheSame) {
   EXPECT_EQ(s.statements[8].name, "thruster.2");
   EXPECT_EQ(s.header.scenario, (dir.path() / "scenarios" / "s.toml").lexically_normal());
   // Written again from what was read: the same text.
-  ReplayRecorder again({s.header.scenario, 320, 180, 30, true, *s.header.time_per_frame_tu, *s.header.frames});
+  ReplayRecorder again(
+      {s.header.scenario, 320, 180, 30, true, *s.header.time_per_frame_tu, *s.header.frames, std::nullopt});
   for (const ReplayStatement& st : s.statements) {
     const long long q = st.stamp ? *st.stamp->frame : 0;
     if (st.kind == Kind::chapter) again.statement(q, "chapter " + quoted(st.text));
