@@ -9,6 +9,7 @@
 
 #include "render/earth_mesh.hpp"
 #include "render/earth_texture.hpp"
+#include "render/ground_track.hpp"
 #include "render/hill_panel.hpp"
 #include "render/label_batch.hpp"
 #include "render/label_placement.hpp"
@@ -34,6 +35,10 @@ constexpr Colour text_colour{0.92f, 0.94f, 0.97f, 1.0f};
 constexpr float trail_opacity = 0.85f;
 // The lines from satellite 1 to the others.
 constexpr Colour kLinkColour{1.0f, 1.0f, 1.0f, 0.45f};
+// Opacity of the newest part of a ground track (fading like the trail), and its height above the
+// Earth's mesh (R_E): enough for the depth test to keep it in front of the surface it lies on.
+constexpr float kGroundTrackOpacity = 0.75f;
+constexpr double kGroundTrackLift = 2e-3;
 
 void check_settings(const RenderSettings& s) {
   const auto fail = [](const std::string& what) { throw std::invalid_argument("render settings: " + what); };
@@ -131,6 +136,15 @@ struct FrameRenderer::Impl {
                                            settings, aspect);
   }
 
+  // The Earth's mesh is enlarged so that its silhouette lies 2 px outside the true limb: the limb's
+  // angular radius grows by d(radius) / (distance to the limb). The extra 1e-4 R_E exceeds the
+  // chord sag of the mesh's cells (1 - cos(pi / 256) = 7.5e-5 R_E).
+  double earth_mesh_radius() const {
+    const double pixel_rad = 2.0 * std::tan(0.5 * settings.camera_fov_y_deg * units::deg) / view.height;
+    const double limb_distance = std::sqrt(std::max(camera->eye().squaredNorm() - 1.0, 1e-6));
+    return 1.0 + 2.0 * pixel_rad * limb_distance + 1e-4;
+  }
+
   void draw_earth(const glm::mat4& vp) {
     const float c = static_cast<float>(std::cos(current.earth_angle_rad));
     const float s = static_cast<float>(std::sin(current.earth_angle_rad));
@@ -141,13 +155,7 @@ struct FrameRenderer::Impl {
     gl.UniformMatrix4fv(earth_program.uniform("view_projection"), 1, GL_FALSE, glm::value_ptr(vp));
     gl.UniformMatrix3fv(earth_program.uniform("fixed_to_inertial"), 1, GL_FALSE, glm::value_ptr(fixed_to_inertial));
     gl.Uniform3f(earth_program.uniform("centre_from_eye"), centre_from_eye.x, centre_from_eye.y, centre_from_eye.z);
-    // Enlarge the mesh so its silhouette lies 2 px outside the true limb: the limb's angular
-    // radius grows by d(radius) / (distance to the limb). The extra 1e-4 R_E exceeds the chord
-    // sag of the mesh's cells (1 - cos(pi / 256) = 7.5e-5 R_E).
-    const double pixel_rad = 2.0 * std::tan(0.5 * settings.camera_fov_y_deg * units::deg) / view.height;
-    const double limb_distance = std::sqrt(std::max(camera->eye().squaredNorm() - 1.0, 1e-6));
-    gl.Uniform1f(earth_program.uniform("mesh_radius"),
-                 static_cast<float>(1.0 + 2.0 * pixel_rad * limb_distance + 1e-4));
+    gl.Uniform1f(earth_program.uniform("mesh_radius"), static_cast<float>(earth_mesh_radius()));
     gl.Uniform3f(earth_program.uniform("sun_direction"), static_cast<float>(sun.x()), static_cast<float>(sun.y()),
                  static_cast<float>(sun.z()));
     gl.ActiveTexture(GL_TEXTURE0);
@@ -166,25 +174,40 @@ struct FrameRenderer::Impl {
 
   // A trail as its Hermite segments, each cut into pieces of at most kTrailPiecePx on screen (a
   // 2-degree segment spans the whole view in the formation camera), so that it reads as a curve.
-  void add_trail(const OrbitTrail& trail, const Rgb8& rgb, const glm::mat4& vp) {
+  // `place` maps a point of the trail (inertial R_E) at Earth angle eta to where it is drawn.
+  template <class Place>
+  void add_trail(const OrbitTrail& trail, const Rgb8& rgb, float opacity, const glm::mat4& vp, Place place) {
     const auto& vertices = trail.vertices();
-    const auto colour_at = [&](double t) {
-      return to_colour(rgb, trail_opacity * static_cast<float>(trail.freshness(t)));
+    const auto colour_at = [&](double t) { return to_colour(rgb, opacity * static_cast<float>(trail.freshness(t))); };
+    const auto at_vertex = [&](std::size_t i) {
+      return camera->relative(place(vertices[i].r, vertices[i].earth_angle_rad));
     };
     for (std::size_t i = 1; i < vertices.size(); ++i) {
-      const glm::vec3 a = camera->relative(vertices[i - 1].r), b = camera->relative(vertices[i].r);
+      const glm::vec3 a = at_vertex(i - 1), b = at_vertex(i);
       const int pieces = pieces_on_screen(a, b, vp);
       glm::vec3 from = a;
       Colour from_colour = colour_at(vertices[i - 1].t_tu);
       for (int j = 1; j <= pieces; ++j) {
         const double s = static_cast<double>(j) / pieces;
-        const glm::vec3 to = j == pieces ? b : camera->relative(trail.point_between(i - 1, s));
+        const glm::vec3 to =
+            j == pieces ? b
+                        : camera->relative(place(trail.point_between(i - 1, s), trail.earth_angle_between(i - 1, s)));
         const Colour next_colour = colour_at(trail.time_between(i - 1, s));
         lines_3d.add_segment(from, from_colour, to, next_colour);
         from = to;
         from_colour = next_colour;
       }
     }
+  }
+
+  void add_trails(const glm::mat4& vp) {
+    for (std::size_t k = 0; k < trails_3d.size(); ++k)
+      add_trail(trails_3d[k], satellite_colour(k), trail_opacity, vp, [](const Vec3& r, double) { return r; });
+    if (!settings.ground_tracks) return;
+    const double radius = earth_mesh_radius() + kGroundTrackLift, now = current.earth_angle_rad;
+    for (std::size_t k = 0; k < trails_3d.size(); ++k)
+      add_trail(trails_3d[k], satellite_colour(k), kGroundTrackOpacity, vp,
+                [&](const Vec3& r, double then) { return ground_track_point(r, then, now, radius); });
   }
 
   // Whether this frame shows the rings: automatic looks at the simulated time the frame spans,
@@ -255,7 +278,7 @@ struct FrameRenderer::Impl {
     if (rings_shown())
       for (std::size_t k = 0; k < current.r.size(); ++k)
         add_orbit_ring(current.r[k], current.v[k], satellite_colour(k), vp);
-    for (std::size_t k = 0; k < trails_3d.size(); ++k) add_trail(trails_3d[k], satellite_colour(k), vp);
+    add_trails(vp);
     if (settings.links)
       for (std::size_t k = 1; k < current.r.size(); ++k)
         lines_3d.add_segment(camera->relative(current.r[0]), kLinkColour, camera->relative(current.r[k]), kLinkColour);
@@ -430,7 +453,8 @@ void FrameRenderer::push(const Snapshot& snapshot) {
   m.current = snapshot;
   m.has_snapshot = true;
   if (m.trails_3d.size() != n) m.trails_3d.assign(n, OrbitTrail(m.settings.trail_length_tu));
-  for (std::size_t k = 0; k < n; ++k) m.trails_3d[k].push(snapshot.t_tu, snapshot.r[k], snapshot.v[k]);
+  for (std::size_t k = 0; k < n; ++k)
+    m.trails_3d[k].push(snapshot.t_tu, snapshot.r[k], snapshot.v[k], snapshot.earth_angle_rad);
   m.hill.push(snapshot);
   m.hill.layout(m.panel, m.style, m.text.line_height_px() + m.style.pad_px);
   m.update_camera();

@@ -14,13 +14,13 @@ OrbitTrail::OrbitTrail(double length_tu, double max_arc_rad, std::size_t max_ver
   if (!(max_arc_rad > 0.0)) throw std::invalid_argument("trail arc between vertices must be > 0");
 }
 
-void OrbitTrail::push(double t_tu, const Vec3& r, const Vec3& v) {
+void OrbitTrail::push(double t_tu, const Vec3& r, const Vec3& v, double earth_angle_rad) {
   if (!vertices_.empty() && t_tu < vertices_.back().t_tu) vertices_.clear();
   // The newest vertex moves with the satellite while it stays within the bound of the one before
   // it; once the new state would not, the newest stays where it was and the state is a new vertex.
   if (vertices_.size() >= 2 && arc_between_rad(vertices_[vertices_.size() - 2].r, r) <= max_arc_rad_)
-    vertices_.back() = {t_tu, r, v};
-  else vertices_.push_back({t_tu, r, v});
+    vertices_.back() = {t_tu, r, v, earth_angle_rad};
+  else vertices_.push_back({t_tu, r, v, earth_angle_rad});
   while (vertices_.size() > 1 && (t_tu - vertices_.front().t_tu > length_tu_ || vertices_.size() > max_vertices_))
     vertices_.pop_front();
 }
@@ -40,6 +40,10 @@ Vec3 OrbitTrail::point_between(std::size_t i, double s) const {
 
 double OrbitTrail::time_between(std::size_t i, double s) const {
   return vertices_[i].t_tu + s * (vertices_[i + 1].t_tu - vertices_[i].t_tu);
+}
+
+double OrbitTrail::earth_angle_between(std::size_t i, double s) const {
+  return vertices_[i].earth_angle_rad + s * (vertices_[i + 1].earth_angle_rad - vertices_[i].earth_angle_rad);
 }
 
 }  // namespace ff::render

@@ -20,16 +20,18 @@ class OrbitTrail {
  public:
   struct Vertex {
     double t_tu;
-    Vec3 r;  // R_E
-    Vec3 v;  // R_E / tu
+    Vec3 r;                        // R_E
+    Vec3 v;                        // R_E / tu
+    double earth_angle_rad = 0.0;  // the Earth's rotation angle at t_tu (for ground tracks)
   };
 
   // length_tu >= 0 (0 keeps only the newest state); 0 < max_arc_rad; max_vertices >= 2.
   explicit OrbitTrail(double length_tu, double max_arc_rad = 0.95 * kTrailMaxArcDeg * 3.14159265358979323846 / 180.0,
                       std::size_t max_vertices = 16384);
 
-  // Adds the state at t_tu. A time earlier than the newest (a replay jumped back) starts afresh.
-  void push(double t_tu, const Vec3& r, const Vec3& v);
+  // Adds the state at t_tu, with the Earth's rotation angle then. A time earlier than the newest
+  // (a replay jumped back) starts afresh.
+  void push(double t_tu, const Vec3& r, const Vec3& v, double earth_angle_rad = 0.0);
   void clear() { vertices_.clear(); }
 
   // Oldest first; the newest is always the latest push.
@@ -40,6 +42,8 @@ class OrbitTrail {
   // The point at fraction s (0..1) of the segment from vertex i to vertex i + 1, and its time.
   Vec3 point_between(std::size_t i, double s) const;
   double time_between(std::size_t i, double s) const;
+  // The Earth's angle there: linear in time, as the rotation is uniform (sim/ephemeris/earth_rotation.hpp).
+  double earth_angle_between(std::size_t i, double s) const;
 
  private:
   double length_tu_;

@@ -24,6 +24,7 @@ std::span<const ViewSwitch> view_switches() {
       {"stars", &ViewLayers::stars, "the bright stars behind the 3D view"},
       {"labels", &ViewLayers::labels, "the satellites' names next to them in the 3D view"},
       {"links", &ViewLayers::links, "lines from satellite 1 to the others with their distance"},
+      {"ground-tracks", &ViewLayers::ground_tracks, "each satellite's track on the rotating Earth over its trail"},
   };
   return kSwitches;
 }

@@ -39,6 +39,8 @@ struct ViewLayers {
   // satellite 1 to each other satellite with their distance.
   bool labels = true;
   bool links = true;
+  // Each satellite's ground track over its trail's time span (render/ground_track.hpp).
+  bool ground_tracks = false;
 };
 
 // An on/off layer by its word: `--WORD on|off` in render, `view.WORD` in replays.

@@ -24,6 +24,7 @@ render tandem_formation assets/scenarios/tandem.toml --size 960x540 --frames 60 
 replay formation_day
 replay earth_day
 replay earth_night
+replay ground_tracks
 render tandem_earth assets/scenarios/tandem.toml --size 960x540 --frames 40 --time-per-frame 16.7 --camera earth
 render triangle_split assets/scenarios/triangle.toml --size 960x540 --frames 60 --time-per-frame 5 --layout split
 render triangle_barycentre assets/scenarios/triangle.toml --size 960x540 --frames 60 --time-per-frame 5 \

@@ -65,6 +65,7 @@ const BenchLayer kBenchLayers[] = {
     {"Earth", [](render::RenderSettings& s) { s.earth = false; }},
     {"night lights", [](render::RenderSettings& s) { s.night_lights = false; }},
     {"orbit rings", [](render::RenderSettings& s) { s.orbit_rings = render::OrbitRings::off; }},
+    {"ground tracks", [](render::RenderSettings& s) { s.ground_tracks = false; }},
     {"trails", [](render::RenderSettings& s) { s.trail_length_tu = 0.0; }},
     {"labels and links",
      [](render::RenderSettings& s) {
@@ -104,6 +105,8 @@ PipelineStats render_once(const SimulationSetup& setup, const BenchOptions& o, i
   render::RenderSettings settings;
   settings.width_px = width;
   settings.height_px = height;
+  // --layers times every layer, so the ground tracks (off by default) are on in its frames.
+  settings.ground_tracks = o.layers;
   if (without) without->off(settings);
   const bool with_overlay = !o.no_overlay && !(without && without->overlay);
   auto context = render::make_gl_context(render::parse_gl_backend(o.gl), width, height);
