@@ -456,7 +456,7 @@ void FrameRenderer::push(const Snapshot& snapshot) {
   for (std::size_t k = 0; k < n; ++k)
     m.trails_3d[k].push(snapshot.t_tu, snapshot.r[k], snapshot.v[k], snapshot.earth_angle_rad);
   m.hill.push(snapshot);
-  m.hill.layout(m.panel, m.style, m.text.line_height_px() + m.style.pad_px);
+  m.hill.layout(m.panel, m.style, m.text.line_height_px() + m.style.pad_px, m.settings.cross_track);
   m.update_camera();
 }
 
@@ -475,7 +475,7 @@ void FrameRenderer::set_view(const RenderSettings& settings) {
   if (new_trails) m.trails_3d.clear();
   if (m.has_snapshot) {
     if (new_panel) m.hill.push(m.current);
-    m.hill.layout(m.panel, m.style, m.text.line_height_px() + m.style.pad_px);
+    m.hill.layout(m.panel, m.style, m.text.line_height_px() + m.style.pad_px, m.settings.cross_track);
     m.update_camera();
   }
 }
@@ -513,6 +513,13 @@ std::optional<Vec3> FrameRenderer::project(const Vec3& r_inertial) const {
 }
 
 Eigen::Vector2d FrameRenderer::project_hill(const Vec3& hill_km) const { return impl_->hill.to_pixel(hill_km); }
+
+std::optional<Eigen::Vector2d> FrameRenderer::project_cross_track(const Vec3& hill_km) const {
+  if (!impl_->hill.cross_track_shown()) return std::nullopt;
+  return impl_->hill.to_cross_track_pixel(hill_km);
+}
+
+double FrameRenderer::cross_track_km_per_px() const { return impl_->hill.cross_track_km_per_px(); }
 const std::vector<Vec3>& FrameRenderer::hill_positions_km() const { return impl_->hill.positions_km(); }
 
 const Vec3& FrameRenderer::camera_eye() const {

@@ -73,6 +73,11 @@ class FrameRenderer {
   // Where a point with Hill components (km: radial, along-track, cross-track, relative to the
   // panel's origin) appears in the Hill panel.
   Eigen::Vector2d project_hill(const Vec3& hill_km) const;
+  // Where it appears in the Hill panel's cross-track plot; empty when that plot is not shown
+  // (RenderSettings::cross_track off, or a panel under kCrossTrackMinPanelPx tall). The plot's
+  // vertical scale (km per pixel) is cross_track_km_per_px().
+  std::optional<Eigen::Vector2d> project_cross_track(const Vec3& hill_km) const;
+  double cross_track_km_per_px() const;
   // Each satellite's position in the Hill panel (km, relative to the panel's origin).
   const std::vector<Vec3>& hill_positions_km() const;
   // The camera's eye (inertial, R_E).

@@ -77,6 +77,7 @@ struct Overlay::Impl {
   Impl(GlContext& context_, const OverlaySettings& settings_, const RenderAssets& assets)
       : context(context_),
         settings(settings_),
+        area{0, 0, settings_.width_px, settings_.height_px},
         font_px(overlay_font_px(settings_.height_px)),
         history(settings_.chart_samples) {
     controls.time_scale = settings.time_scale;
@@ -155,11 +156,21 @@ struct Overlay::Impl {
       show_parameters(in_force, controls);
       shown = in_force;
     }
-    // 20 em wide, narrower on small frames so that the two windows never overlap each other.
+    // 20 em wide, narrower on small areas so that the two windows never overlap each other.
+    // An area too narrow for two windows of 14 em (where a slider still has room beside its
+    // label) gives way to the whole frame.
     const float margin_px = 0.6f * font_px;
-    const float width_px = std::min(20.0f * font_px, 0.5f * (static_cast<float>(settings.width_px) - 3.0f * margin_px));
-    const OverlayLayout layout{static_cast<float>(settings.width_px), static_cast<float>(settings.height_px), font_px,
-                               margin_px, width_px};
+    const bool area_fits = static_cast<float>(area.width) >= 28.0f * font_px + 3.0f * margin_px;
+    const PixelRect& used = area_fits ? area : PixelRect{0, 0, settings.width_px, settings.height_px};
+    const float area_width_px = static_cast<float>(used.width);
+    const float width_px = std::min(20.0f * font_px, 0.5f * (area_width_px - 3.0f * margin_px));
+    const OverlayLayout layout{static_cast<float>(settings.width_px),
+                               static_cast<float>(settings.height_px),
+                               static_cast<float>(used.x),
+                               area_width_px,
+                               font_px,
+                               margin_px,
+                               width_px};
     rects.clear();
     status_window(snapshot, history, controls, symbols, layout, rects);
     if (!chapter.empty()) chapter_caption(layout);
@@ -168,9 +179,9 @@ struct Overlay::Impl {
 
   // The chapter's caption, centred at the top between the frame's edge and the status window.
   void chapter_caption(const OverlayLayout& layout) {
-    const float free_width_px = layout.frame_width_px - layout.panel_width_px - 3.0f * layout.margin_px;
-    ImGui::SetNextWindowPos(ImVec2(layout.margin_px + 0.5f * free_width_px, layout.margin_px), ImGuiCond_Always,
-                            ImVec2(0.5f, 0));
+    const float free_width_px = layout.area_width_px - layout.panel_width_px - 3.0f * layout.margin_px;
+    ImGui::SetNextWindowPos(ImVec2(layout.area_x_px + layout.margin_px + 0.5f * free_width_px, layout.margin_px),
+                            ImGuiCond_Always, ImVec2(0.5f, 0));
     ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(free_width_px, FLT_MAX));
     constexpr ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                        ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize |
@@ -187,6 +198,7 @@ struct Overlay::Impl {
 
   GlContext& context;
   OverlaySettings settings;
+  PixelRect area;  // where the windows go (set_area)
   float font_px;
   std::vector<unsigned char> font_data;  // the font atlas refers to it, so it outlives the context
   std::unique_ptr<ImGuiContext, ImGuiContextDelete> imgui;
@@ -262,6 +274,14 @@ void Overlay::set_time_scale(double seconds_per_second) {
   impl_->controls.time_scale = seconds_per_second;
 }
 void Overlay::set_chapter(std::string caption) { impl_->chapter = std::move(caption); }
+
+void Overlay::set_area(const PixelRect& area) {
+  const OverlaySettings& s = impl_->settings;
+  if (area.x < 0 || area.width < 1 || area.x + area.width > s.width_px)
+    throw std::invalid_argument("overlay area " + std::to_string(area.x) + "+" + std::to_string(area.width) +
+                                " is not within the frame's " + std::to_string(s.width_px) + " px");
+  impl_->area = area;
+}
 const std::string& Overlay::chapter() const { return impl_->chapter; }
 float Overlay::font_px() const { return impl_->font_px; }
 const std::vector<std::string>& Overlay::warnings() const { return impl_->warnings; }

@@ -1,9 +1,10 @@
 #pragma once
 // The Dear ImGui overlay of a frame: what the simulation is doing and the controls that change it.
-//   - Status (top right): the date (TT), the simulated time in tu and days, the time-scale, the
+//   - Status (top right of the area, set_area: the 3D view): the date (TT), the simulated time in tu and days, the
+//   time-scale, the
 //     live diagnostics of every pair (theta, etilde, Delta in km) and a strip chart of theta(t)
 //     over the last pushed snapshots, one line per pair in the colour of its second satellite.
-//   - Parameters (bottom left), for a single-term law epsilon Delta^n: "Epsilon" (|epsilon| on a
+//   - Parameters (bottom left of the area), for a single-term law epsilon Delta^n: "Epsilon" (|epsilon| on a
 //     log scale over 1e-9..1e-3, sign kept, four significant digits, the value shown is the value
 //     applied), "Power n" (-3..3 in quarter steps, or typed after Ctrl+click; n = 0, which exerts
 //     no force, is refused; disabled under the mean_direction coupling, which admits n = 1 only);
@@ -41,6 +42,7 @@
 
 #include "render/gl_context.hpp"
 #include "render/overlay_input.hpp"
+#include "render/pixel_rect.hpp"
 #include "render/render_settings.hpp"
 #include "render/widget_rects.hpp"
 #include "sim/parameter_change.hpp"
@@ -100,6 +102,12 @@ class Overlay {
   // Sets the "Time-scale" control (> 0 and finite, else std::invalid_argument), as a replay's
   // `set time-scale` does; the slider shows it from the next draw().
   void set_time_scale(double seconds_per_second);
+  // The columns of the frame the windows keep to, from the next draw() on: FrameRenderer::view_rect(),
+  // so that in the split layout no window covers the Hill panel. The whole frame until set, and
+  // whenever the columns are narrower than two windows of 14 em (a 320x180 split frame). Only its
+  // x and width count (the windows keep to the frame's top and bottom). Throws
+  // std::invalid_argument for columns outside the frame.
+  void set_area(const PixelRect& area);
   // A caption shown centred at the top of the frame (window "Chapter") from the next draw() on;
   // empty hides it. Long captions wrap.
   void set_chapter(std::string caption);

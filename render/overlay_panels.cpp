@@ -145,8 +145,8 @@ void show_parameters(const ParametersInForce& parameters, OverlayControls& contr
 
 void status_window(const Snapshot& snapshot, const ThetaHistory& history, const OverlayControls& controls,
                    const OverlaySymbols& symbols, const OverlayLayout& layout, WidgetRects& rects) {
-  ImGui::SetNextWindowPos(ImVec2(layout.frame_width_px - layout.margin_px, layout.margin_px), ImGuiCond_Always,
-                          ImVec2(1, 0));
+  ImGui::SetNextWindowPos(ImVec2(layout.area_x_px + layout.area_width_px - layout.margin_px, layout.margin_px),
+                          ImGuiCond_Always, ImVec2(1, 0));
   ImGui::SetNextWindowSizeConstraints(ImVec2(layout.panel_width_px, 0), ImVec2(layout.panel_width_px, FLT_MAX));
   ImGui::Begin("Status", nullptr, kFixedWindow | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoInputs);
   record_window("Status", rects);
@@ -222,8 +222,8 @@ void status_window(const Snapshot& snapshot, const ThetaHistory& history, const 
 ParameterChange parameter_window(OverlayControls& controls, const OverlaySymbols& symbols, const OverlayLayout& layout,
                                  WidgetRects& rects) {
   ParameterChange change;
-  ImGui::SetNextWindowPos(ImVec2(layout.margin_px, layout.frame_height_px - layout.margin_px), ImGuiCond_Always,
-                          ImVec2(0, 1));
+  ImGui::SetNextWindowPos(ImVec2(layout.area_x_px + layout.margin_px, layout.frame_height_px - layout.margin_px),
+                          ImGuiCond_Always, ImVec2(0, 1));
   ImGui::SetNextWindowSizeConstraints(ImVec2(layout.panel_width_px, 0), ImVec2(layout.panel_width_px, FLT_MAX));
   const bool open = ImGui::Begin("Parameters", nullptr, kFixedWindow);
   record_window("Parameters", rects);

@@ -54,6 +54,9 @@ void show_parameters(const ParametersInForce& parameters, OverlayControls& contr
 
 struct OverlayLayout {
   float frame_width_px = 0, frame_height_px = 0;
+  // The part of the frame the windows keep to (the 3D view: in the split layout the left half, so
+  // that no window covers the Hill panel).
+  float area_x_px = 0, area_width_px = 0;
   float font_px = 0;         // text height
   float margin_px = 0;       // between the windows and the frame's edges
   float panel_width_px = 0;  // width of both windows

@@ -25,6 +25,7 @@ std::span<const ViewSwitch> view_switches() {
       {"labels", &ViewLayers::labels, "the satellites' names next to them in the 3D view"},
       {"links", &ViewLayers::links, "lines from satellite 1 to the others with their distance"},
       {"ground-tracks", &ViewLayers::ground_tracks, "each satellite's track on the rotating Earth over its trail"},
+      {"cross-track", &ViewLayers::cross_track, "the Hill panel's cross-track plot, on a scale of its own"},
   };
   return kSwitches;
 }

@@ -41,6 +41,8 @@ struct ViewLayers {
   bool links = true;
   // Each satellite's ground track over its trail's time span (render/ground_track.hpp).
   bool ground_tracks = false;
+  // The Hill panel's cross-track plot below its radial one (render/hill_panel.hpp).
+  bool cross_track = true;
 };
 
 // An on/off layer by its word: `--WORD on|off` in render, `view.WORD` in replays.

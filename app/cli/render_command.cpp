@@ -234,7 +234,8 @@ RenderSinks make_sinks(const RenderInputs& in, long long resume_from) {
 
 // The overlay shows the run's state and parameters; `render` has no input, so it makes no changes,
 // but any it returned would go to the simulation at the first index not yet passed.
-std::unique_ptr<render::Overlay> make_overlay(const RenderInputs& in, render::GlContext& context) {
+std::unique_ptr<render::Overlay> make_overlay(const RenderInputs& in, render::GlContext& context,
+                                              const render::FrameRenderer& renderer) {
   if (in.o.no_overlay) return nullptr;
   const double time_scale = in.time_per_frame * units::time_unit_s * in.o.fps;  // simulated s per video s
   auto overlay = std::make_unique<render::Overlay>(
@@ -242,6 +243,7 @@ std::unique_ptr<render::Overlay> make_overlay(const RenderInputs& in, render::Gl
       render::OverlaySettings{in.settings.width_px, in.settings.height_px, static_cast<double>(in.o.fps), time_scale},
       render::default_render_assets());
   for (const auto& w : overlay->warnings()) std::fprintf(stderr, "formflight render: %s\n", w.c_str());
+  overlay->set_area(renderer.view_rect());
   return overlay;
 }
 
@@ -294,7 +296,7 @@ int draw_frames(const RenderInputs& in, bool checkpointed) {
   auto context = render::make_gl_context(render::parse_gl_backend(o.gl), in.settings.width_px, in.settings.height_px);
   render::FrameRenderer renderer(*context, in.settings, render::default_render_assets());
   for (const auto& w : renderer.warnings()) std::fprintf(stderr, "formflight render: %s\n", w.c_str());
-  std::unique_ptr<render::Overlay> overlay = make_overlay(in, *context);
+  std::unique_ptr<render::Overlay> overlay = make_overlay(in, *context, renderer);
   RenderSinks sinks = make_sinks(in, resume_from);
   // Checkpoints are taken on the frame-writing side, right after a frame is on disk.
   FrameCheckpointer checkpointer(o.checkpoint_every_s, resume_from, [&](const FramesOnDisk& on_disk) {

@@ -67,8 +67,10 @@ class FrameTap final : public FrameSink {
   long long frames_ = 0;
 };
 
-// A drag in progress: pointer moves along the widget, one per frame.
+// A drag in progress: pointer moves along the widget, one per frame. The widget is found again by
+// name each frame, so that a drag goes on along it when a layout change moves it.
 struct Drag {
+  std::string widget;
   render::WidgetRect rect;
   double from = 0.0, to = 0.0;
   long long start = 0, frames = 1;
@@ -249,7 +251,10 @@ struct ReplayPlay {
       }
       if (st.kind == Kind::chapter && overlay) overlay->set_chapter(st.text);
     }
-    if (changed && q > 0) renderer->set_view(view);
+    if (changed && q > 0) {
+      renderer->set_view(view);
+      if (overlay) overlay->set_area(renderer->view_rect());
+    }
     if (overlay && q > 0 && scales[q] != scales[q - 1]) {
       overlay->set_time_scale(scales[q]);
       overlay_scale = overlay->time_scale();
@@ -275,13 +280,14 @@ struct ReplayPlay {
         feed(render::InputEvent::press(render::MouseButton::left));
         feed(render::InputEvent::release(render::MouseButton::left));
       } else {
-        drags.push_back({*rect, st.number, st.number_end, q, st.frames});
+        drags.push_back({st.text, *rect, st.number, st.number_end, q, st.frames});
         feed(render::InputEvent::move(rect->slider_x(st.number), std::floor(rect->centre_y())));
         feed(render::InputEvent::press(render::MouseButton::left));
       }
     }
     for (auto it = drags.begin(); it != drags.end();) {
       const long long j = q - it->start;
+      if (const auto moved = overlay->widget_rect(it->widget)) it->rect = *moved;
       if (j >= 1) {
         const double f = it->from + (it->to - it->from) * (static_cast<double>(j) / static_cast<double>(it->frames));
         feed(
@@ -435,6 +441,7 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
     for (const auto& w : overlay->warnings()) result.warnings.push_back(w);
     play.overlay = overlay.get();
     play.overlay_scale = overlay->time_scale();
+    overlay->set_area(renderer.view_rect());
   }
   play.frame_view(0);
   const VideoWriter* video = nullptr;

@@ -15,6 +15,7 @@
 #include "render/text_renderer.hpp"
 #include "render/trail_buffer.hpp"
 #include "sim/formation_state.hpp"
+#include "sim/kepler.hpp"
 #include "support/render_support.hpp"
 
 namespace ff::render::test {
@@ -102,6 +103,71 @@ TEST_F(RenderGeometry, MarkersSitAtTheProjectedPixelOfTheirPositions) {
       // Designed to fail: the same check rejects a position 3 px off.
       EXPECT_FALSE(marker_at(found, expected + Eigen::Vector2d(3.0, 0.0), 1.0));
     }
+  }
+}
+
+// Satellite 2 in an orbit tilted by 0.0002 rad (a cross-track swing of 1.4 km), satellite 3 in
+// satellite 1's plane 30 km ahead: the cross-track plot shows what the radial one cannot.
+Snapshot cross_track_snapshot() {
+  const double a = units::km_to_re(7000.0), i = 50.0 * units::deg;
+  Snapshot s;
+  for (const KeplerElements& el :
+       {KeplerElements{a, 0.0, i, 0.5, 0.0, 1.0}, KeplerElements{a, 0.001, i + 0.0002, 0.5, 0.0, 0.999},
+        KeplerElements{a, 0.0, i, 0.5, 0.0, 1.0 + units::km_to_re(30.0) / a}}) {
+    const CartesianState c = elements_to_state(el);
+    s.r.push_back(c.r);
+    s.v.push_back(c.v);
+  }
+  const SatelliteDiagnostics d1 = satellite_diagnostics(s.r[0], s.v[0]);
+  for (std::size_t k = 1; k < s.r.size(); ++k)
+    s.pairs.push_back(pair_diagnostics(s.r[0], s.v[0], d1, s.r[k], satellite_diagnostics(s.r[k], s.v[k])));
+  s.sun_direction = Vec3(1.0, 0.0, 0.0);
+  return s;
+}
+
+TEST_F(RenderGeometry, CrossTrackPlotShowsEachSatelliteOnItsOwnScale) {
+  FrameRenderer renderer(*context_, split_settings(), default_render_assets());
+  const Snapshot snapshot = cross_track_snapshot();
+  renderer.push(snapshot);
+  const RgbaImage image = render(renderer);
+  const std::vector<Vec3>& hill = renderer.hill_positions_km();
+  ASSERT_GT(std::abs(hill[1].z()), 0.5);   // km: the tilt shows across the track
+  ASSERT_LT(std::abs(hill[2].z()), 1e-6);  // and the in-plane satellite has none
+  const double radial_km_per_px =
+      std::abs(10.0 / (renderer.project_hill(Vec3(10.0, 0, 0)) - renderer.project_hill(Vec3::Zero())).y());
+  for (std::size_t k = 0; k < snapshot.r.size(); ++k) {
+    const std::optional<Eigen::Vector2d> at = renderer.project_cross_track(hill[k]);
+    ASSERT_TRUE(at.has_value());
+    // Straight below the satellite's place in the radial plot: the along-track axis is shared.
+    EXPECT_NEAR(at->x(), renderer.project_hill(hill[k]).x(), 1e-9);
+    const auto found = colour_centroid(image, satellite_colour(k), window_around(*at, 6));
+    ASSERT_TRUE(found.has_value()) << "satellite " << k + 1 << " not found in the cross-track plot";
+    std::printf("cross-track plot, satellite %zu: centroid %.2f px from the projection (%.2f, %.2f)\n", k + 1,
+                (*found - *at).norm(), found->x() - at->x(), found->y() - at->y());
+    EXPECT_TRUE(marker_at(found, *at, 1.0));
+    if (k == 1) {
+      // Its own scale: the 1.4 km swing fills the plot, where the radial plot's scale (shared with
+      // along-track, which spans tens of km) would leave it a few pixels from the axis. The
+      // variant that must fail: the marker is not where that scale would put it.
+      const Eigen::Vector2d axis = *renderer.project_cross_track(Vec3::Zero());
+      EXPECT_LT(renderer.cross_track_km_per_px(), 0.5 * radial_km_per_px);
+      const Eigen::Vector2d on_radial_scale(at->x(), axis.y() - hill[k].z() / radial_km_per_px);
+      EXPECT_GT((*at - on_radial_scale).norm(), 3.0);
+      EXPECT_FALSE(marker_at(found, on_radial_scale, 1.0));
+    }
+  }
+}
+
+TEST_F(RenderGeometry, CrossTrackPlotOnlyWhenAskedAndWhenThereIsRoom) {
+  RenderSettings off = split_settings();
+  off.cross_track = false;
+  RenderSettings inset = split_settings();
+  inset.hill_layout = HillLayout::inset;  // 46 % of 270 lines: under kCrossTrackMinPanelPx
+  for (const RenderSettings& s : {off, inset}) {
+    FrameRenderer renderer(*context_, s, default_render_assets());
+    renderer.push(cross_track_snapshot());
+    EXPECT_LT(renderer.hill_panel_rect().height, s.cross_track ? kCrossTrackMinPanelPx : 10000);
+    EXPECT_FALSE(renderer.project_cross_track(Vec3::Zero()).has_value());
   }
 }
 
