@@ -256,7 +256,18 @@ std::optional<ParameterChange> Overlay::draw(unsigned framebuffer) {
     m.first_frame = false;
   }
   m.apply_input(m.input.take_frame());
+  m.controls.layers_changed = m.controls.header_toggled = false;
   ParameterChange change = m.build_frame(*m.current);
+  if (m.controls.header_toggled) {
+    // A header opened or closed: the auto-sized window takes its new size in the next ImGui frame,
+    // so one more, without new input, places the widgets where this frame shows them (a replay's
+    // click on "View/Stars" right after "View" then finds it on screen).
+    ImGui::EndFrame();
+    const ParameterChange again = m.build_frame(*m.current);
+    if (again.thrust_terms) change.thrust_terms = again.thrust_terms;
+    change.thrusters.insert(change.thrusters.end(), again.thrusters.begin(), again.thrusters.end());
+    if (again.gravity) change.gravity = again.gravity;
+  }
   ImGui::Render();
   const GlApi& gl = m.context.gl();
   gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
@@ -274,6 +285,11 @@ void Overlay::set_time_scale(double seconds_per_second) {
   impl_->controls.time_scale = seconds_per_second;
 }
 void Overlay::set_chapter(std::string caption) { impl_->chapter = std::move(caption); }
+void Overlay::set_view_layers(const ViewLayers& layers) { impl_->controls.layers = layers; }
+std::optional<ViewLayers> Overlay::view_change() const {
+  if (!impl_->controls.layers_changed) return std::nullopt;
+  return impl_->controls.layers;
+}
 
 void Overlay::set_area(const PixelRect& area) {
   const OverlaySettings& s = impl_->settings;

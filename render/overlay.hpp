@@ -10,7 +10,10 @@
 //     no force, is refused; disabled under the mean_direction coupling, which admits n = 1 only);
 //     other laws are listed read-only. Then a collapsing header "Thrusters" with a checkbox
 //     "Satellite k" per satellite, "Gravity" (point / J2 / harmonics, the last only when the
-//     set-up has a field file) and "Time-scale" (log scale over 1..1e8).
+//     set-up has a field file), "Time-scale" (log scale over 1..1e8), and a collapsing header
+//     "View", closed at first, with a checkbox per layer ("View/Orbit rings", "View/Night
+//     lights", "View/Stars", "View/Labels", "View/Links", "View/Ground tracks",
+//     "View/Cross-track": render/render_settings.hpp's view_switches()).
 //   - Chapter (top centre, only when set_chapter gave one): a replay's chapter caption.
 // Text is DejaVu Sans at 15 px per 720 frame lines (at least 10 px); a missing or unreadable font
 // falls back to ImGui's built-in font with a warning.
@@ -108,6 +111,12 @@ class Overlay {
   // x and width count (the windows keep to the frame's top and bottom). Throws
   // std::invalid_argument for columns outside the frame.
   void set_area(const PixelRect& area);
+  // The view's layers the "View" checkboxes show (the caller's RenderSettings), from the next draw().
+  void set_view_layers(const ViewLayers& layers);
+  // The layers as the person set them with a "View" checkbox in the last draw(); nullopt when no
+  // checkbox was clicked. The caller applies them (FrameRenderer::set_view) from the next frame;
+  // the checkboxes show them at once.
+  std::optional<ViewLayers> view_change() const;
   // A caption shown centred at the top of the frame (window "Chapter") from the next draw() on;
   // empty hides it. Long captions wrap.
   void set_chapter(std::string caption);

@@ -93,6 +93,28 @@ bool log_slider(const char* id, double& value, double log10_min, double log10_ma
   return true;
 }
 
+// The collapsing header "View" (closed at first, so that the window stays small) with a checkbox
+// per layer in two columns. "Orbit rings" is ticked for auto and on; a click makes it off, or on.
+void view_section(OverlayControls& controls, WidgetRects& rects) {
+  const bool open = ImGui::CollapsingHeader("View");
+  controls.header_toggled |= ImGui::IsItemToggledOpen();
+  rects.record("View", last_item_rect());
+  if (!open) return;
+  rects.push("View");
+  int column = 0;
+  const auto checkbox = [&](const char* label, bool& on) {
+    if (column++ % 2 == 1) ImGui::SameLine(0.5f * ImGui::GetContentRegionMax().x);
+    const bool clicked = ImGui::Checkbox(label, &on);
+    rects.record(label, last_item_rect());
+    controls.layers_changed |= clicked;
+    return clicked;
+  };
+  bool rings = controls.layers.orbit_rings != OrbitRings::off;
+  if (checkbox("Orbit rings", rings)) controls.layers.orbit_rings = rings ? OrbitRings::on : OrbitRings::off;
+  for (const ViewSwitch& s : view_switches()) checkbox(s.label, controls.layers.*s.layer);
+  rects.pop();
+}
+
 std::string format(const char* fmt, double x) {
   char text[64];
   std::snprintf(text, sizeof text, fmt, x);
@@ -266,6 +288,7 @@ ParameterChange parameter_window(OverlayControls& controls, const OverlaySymbols
   }
 
   const bool thrusters_open = ImGui::CollapsingHeader("Thrusters", ImGuiTreeNodeFlags_DefaultOpen);
+  controls.header_toggled |= ImGui::IsItemToggledOpen();
   rects.record("Thrusters", last_item_rect());
   if (thrusters_open) {
     rects.push("Thrusters");
@@ -311,6 +334,8 @@ ParameterChange parameter_window(OverlayControls& controls, const OverlaySymbols
   log_slider("##time-scale", controls.time_scale, kTimeScaleLog10Min, kTimeScaleLog10Max,
              format("%.3g", controls.time_scale) + symbols.times);
   rects.record("Time-scale", last_slider_rect());
+
+  view_section(controls, rects);
 
   ImGui::End();
   return change;

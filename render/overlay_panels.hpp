@@ -3,6 +3,7 @@
 // Render(). Used by Overlay only.
 #include <vector>
 
+#include "render/render_settings.hpp"
 #include "render/theta_history.hpp"
 #include "render/widget_rects.hpp"
 #include "sim/parameter_change.hpp"
@@ -34,7 +35,10 @@ struct OverlayControls {
   std::vector<bool> thrusters;     // per satellite
   GravityKind gravity = GravityKind::j2;
   bool harmonics_available = false;
-  double time_scale = 1.0;  // simulated seconds per second (UI state only)
+  double time_scale = 1.0;      // simulated seconds per second (UI state only)
+  ViewLayers layers;            // the view's layers (Overlay::set_view_layers; the "View" checkboxes)
+  bool layers_changed = false;  // set by parameter_window when a "View" checkbox was clicked
+  bool header_toggled = false;  // set by parameter_window when a collapsing header opened or closed
 };
 
 // The parameters in force of a snapshot (an empty has_thruster means every satellite has one).
@@ -69,7 +73,8 @@ void status_window(const Snapshot& snapshot, const ThetaHistory& history, const 
 
 // The parameter window in the bottom left corner. Edits `controls`, records the window
 // ("Parameters") and its widgets' places in `rects` and returns the parameter changes made in this
-// frame (empty when none).
+// frame (empty when none). A "View" checkbox edits controls.layers and sets
+// controls.layers_changed.
 ParameterChange parameter_window(OverlayControls& controls, const OverlaySymbols& symbols, const OverlayLayout& layout,
                                  WidgetRects& rects);
 

@@ -20,12 +20,14 @@ std::optional<OrbitRings> orbit_rings_named(std::string_view name) {
 
 std::span<const ViewSwitch> view_switches() {
   static constexpr ViewSwitch kSwitches[] = {
-      {"night-lights", &ViewLayers::night_lights, "city lights on the Earth's night side"},
-      {"stars", &ViewLayers::stars, "the bright stars behind the 3D view"},
-      {"labels", &ViewLayers::labels, "the satellites' names next to them in the 3D view"},
-      {"links", &ViewLayers::links, "lines from satellite 1 to the others with their distance"},
-      {"ground-tracks", &ViewLayers::ground_tracks, "each satellite's track on the rotating Earth over its trail"},
-      {"cross-track", &ViewLayers::cross_track, "the Hill panel's cross-track plot, on a scale of its own"},
+      {"night-lights", &ViewLayers::night_lights, "city lights on the Earth's night side", "Night lights"},
+      {"stars", &ViewLayers::stars, "the bright stars behind the 3D view", "Stars"},
+      {"labels", &ViewLayers::labels, "the satellites' names next to them in the 3D view", "Labels"},
+      {"links", &ViewLayers::links, "lines from satellite 1 to the others with their distance", "Links"},
+      {"ground-tracks", &ViewLayers::ground_tracks, "each satellite's track on the rotating Earth over its trail",
+       "Ground tracks"},
+      {"cross-track", &ViewLayers::cross_track, "the Hill panel's cross-track plot, on a scale of its own",
+       "Cross-track"},
   };
   return kSwitches;
 }

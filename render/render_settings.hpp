@@ -43,13 +43,16 @@ struct ViewLayers {
   bool ground_tracks = false;
   // The Hill panel's cross-track plot below its radial one (render/hill_panel.hpp).
   bool cross_track = true;
+
+  bool operator==(const ViewLayers&) const = default;
 };
 
 // An on/off layer by its word: `--WORD on|off` in render, `view.WORD` in replays.
 struct ViewSwitch {
   const char* word;  // "night-lights"
   bool ViewLayers::*layer;
-  const char* what;  // for --help and the docs
+  const char* what;   // for --help and the docs
+  const char* label;  // the overlay's checkbox, "View/Night lights"
 };
 // Every on/off layer, in the order checkpoints keep them (orbit rings, which also take "auto",
 // come first and are not among them).

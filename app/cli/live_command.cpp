@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/view_layer_options.hpp"
 #include "app/io/atomic_file.hpp"
 #include "app/live/live_server.hpp"
 #include "app/live/live_session.hpp"
@@ -112,6 +113,7 @@ void add_live_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--gl", o->session.gl, "osmesa | egl | automatic")
       ->capture_default_str()
       ->check(CLI::IsMember({"osmesa", "egl", "automatic"}));
+  add_view_layer_options(*cmd, o->session.layers);
   cmd->add_flag("--window", o->window, "show a desktop window (GLFW; needs a display) instead of serving a page");
   cmd->callback([o, &exit_code] { exit_code = run_live(*o); });
 }

@@ -118,6 +118,7 @@ LiveSession::LiveSession(const LiveSessionOptions& o) : impl_(std::make_unique<I
   m.scenario = load_scenario(o.scenario_path, asset_directory());
   m.setup = simulation_setup(m.scenario);
   std::tie(m.settings.width_px, m.settings.height_px) = parse_frame_size(o.size);
+  static_cast<render::ViewLayers&>(m.settings) = o.layers;
   // By default the scenario's whole run takes a minute of wall time.
   m.time_scale = o.time_scale > 0.0 ? o.time_scale : m.scenario.run.duration_tu * units::time_unit_s / 60.0;
   if (!std::isfinite(m.time_scale)) throw std::invalid_argument("bad --time-scale");
@@ -128,11 +129,17 @@ LiveSession::LiveSession(const LiveSessionOptions& o) : impl_(std::make_unique<I
       *m.context, render::OverlaySettings{m.settings.width_px, m.settings.height_px, o.fps, m.time_scale},
       render::default_render_assets());
   m.overlay->set_area(m.renderer->view_rect());
+  m.overlay->set_view_layers(o.layers);
   if (!o.record.empty()) {
     m.recorder = std::make_unique<ReplayRecorder>(
         ReplayRecordingHeader{o.scenario_path, m.settings.width_px, m.settings.height_px, static_cast<int>(o.fps), true,
                               LiveProducer::frame_tu(m.time_scale, o.fps), 0, m.time_scale});
     m.recorded_state = ReplayParameterState::of(m.setup.thrust, m.setup.gravity, m.setup.initial.size());
+    // Layers other than the defaults, as a replay's sets at frame 0 (with their `applied` echo).
+    for (const auto& [name, value] : view_layer_values(render::ViewLayers{}, o.layers)) {
+      m.recorder->statement(0, "set " + name + " " + value);
+      m.recorder->applied(0, name, value);
+    }
   }
   if (!o.hash_log.empty()) m.hash_log = std::make_unique<AtomicFile>(o.hash_log);
   m.producer = std::make_unique<LiveProducer>(m.setup, o.fps, m.time_scale);
@@ -189,6 +196,14 @@ LiveSessionResult LiveSession::run(const std::atomic<bool>& stop) {
     if (m.overlay->time_scale() != requested_time_scale) {
       requested_time_scale = m.overlay->time_scale();
       change.time_scale = requested_time_scale;
+    }
+    // A "View" checkbox: the layers change from the next frame on, as in a replay.
+    if (const std::optional<render::ViewLayers> layers = m.overlay->view_change()) {
+      if (m.recorder)
+        for (const auto& [name, value] : view_layer_values(m.settings, *layers))
+          m.recorder->overlay_applied(q, name, value);
+      static_cast<render::ViewLayers&>(m.settings) = *layers;
+      m.renderer->set_view(m.settings);
     }
     if (change.parameters || change.time_scale) {
       const long long applied_at = m.producer->submit(q + 1, change);

@@ -22,6 +22,7 @@
 
 #include "app/live/live_frames.hpp"
 #include "app/live/live_server.hpp"
+#include "render/render_settings.hpp"
 #include "render/widget_rects.hpp"
 
 namespace ff {
@@ -35,6 +36,7 @@ struct LiveSessionOptions {
   std::string record;        // replay file to write, or empty
   std::string hash_log;      // per-frame hash file to write, or empty
   int jpeg_quality = 80;
+  render::ViewLayers layers;  // the view's layers at the start (the overlay's "View" changes them)
 };
 
 struct LiveSessionResult {

@@ -122,6 +122,17 @@ std::optional<double> parse_replay_number(ReplayParameterKind kind, std::string_
   return x;
 }
 
+std::vector<std::pair<std::string, std::string>> view_layer_values(const render::ViewLayers& before,
+                                                                   const render::ViewLayers& after) {
+  std::vector<std::pair<std::string, std::string>> out;
+  if (before.orbit_rings != after.orbit_rings)
+    out.emplace_back("view.orbit-rings", render::orbit_rings_name(after.orbit_rings));
+  for (const render::ViewSwitch& s : render::view_switches())
+    if (before.*s.layer != after.*s.layer)
+      out.emplace_back(std::string(kViewPrefix) + s.word, render::on_off(after.*s.layer));
+  return out;
+}
+
 std::string shortest_number(double x) {
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "render/render_settings.hpp"
@@ -45,6 +46,11 @@ const std::vector<std::string>& replay_parameter_words(ReplayParameterKind kind)
 // Returns nullopt when the text is not such a number; `why` then says what is expected.
 // A number outside the parameter's range also returns nullopt, with `why` naming the range.
 std::optional<double> parse_replay_number(ReplayParameterKind kind, std::string_view text, std::string& why);
+
+// The view.* parameters that differ from `before` in `after`, with their values as a replay writes
+// them ("view.stars", "off"), orbit rings first, then view_switches()' order.
+std::vector<std::pair<std::string, std::string>> view_layer_values(const render::ViewLayers& before,
+                                                                   const render::ViewLayers& after);
 
 // The shortest decimal that reads back as the same double ("2e-06", "30", "0.1").
 std::string shortest_number(double x);

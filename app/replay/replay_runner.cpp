@@ -244,6 +244,14 @@ struct ReplayPlay {
   // The view, chapter and time-scale of frame q.
   void frame_view(long long q) {
     bool changed = false;
+    for (const auto& [name, value] : overlay_view) {  // the "View" checkboxes of frame q - 1
+      ReplayStatement st;
+      st.name = name;
+      st.value = value;
+      apply_view(st, view);
+      changed = true;
+    }
+    overlay_view.clear();
     for (const ReplayStatement& st : frame_at(q).statements) {
       if (st.kind == Kind::set && is_view(st.name)) {
         apply_view(st, view);
@@ -255,6 +263,7 @@ struct ReplayPlay {
       renderer->set_view(view);
       if (overlay) overlay->set_area(renderer->view_rect());
     }
+    if (changed && overlay) overlay->set_view_layers(view);
     if (overlay && q > 0 && scales[q] != scales[q - 1]) {
       overlay->set_time_scale(scales[q]);
       overlay_scale = overlay->time_scale();
@@ -274,6 +283,12 @@ struct ReplayPlay {
       if (!rect)
         st.at.fail("no widget \"" + st.text + "\" on screen in frame " + std::to_string(q - 1) +
                    "; widgets: " + widget_list(*overlay));
+      if (rect->x_min < 0.0f || rect->y_min < 0.0f || rect->x_max > static_cast<float>(view.width_px) ||
+          rect->y_max > static_cast<float>(view.height_px))
+        st.at.fail("widget \"" + st.text + "\" reaches outside the " + std::to_string(view.width_px) + "x" +
+                   std::to_string(view.height_px) + " frame in frame " + std::to_string(q - 1) +
+                   " (its window is taller than the frame: close a header such as \"Thrusters\" first, or use a "
+                   "larger size)");
       result.targets.push_back({q, st.text, *rect});
       if (st.kind == Kind::click) {
         feed(render::InputEvent::move(std::floor(rect->centre_x()), std::floor(rect->centre_y())));
@@ -334,7 +349,8 @@ struct ReplayPlay {
     ParameterChange next;
     for (const ReplayStatement& st : frame_at(q).overlay_applied) {
       recorder.overlay_applied(q, st.name, st.value);
-      merge(next, change_of(st.name, st.value, st.number, state));
+      if (is_view(st.name)) overlay_view.emplace_back(st.name, st.value);
+      else merge(next, change_of(st.name, st.value, st.number, state));
     }
     return next;
   }
@@ -349,8 +365,13 @@ struct ReplayPlay {
       new_scale = overlay_scale = overlay->time_scale();
       values.emplace_back("time-scale", shortest_number(*new_scale));
     }
+    std::vector<std::pair<std::string, std::string>> view_values;
+    if (const std::optional<render::ViewLayers> layers = overlay ? overlay->view_change() : std::nullopt)
+      view_values = view_layer_values(view, *layers);
+    values.insert(values.end(), view_values.begin(), view_values.end());
     match_overlay_values(q, values);
     if (!tl.recording) {
+      overlay_view = std::move(view_values);
       if (made) {
         state.apply(*made);
         next = *made;
@@ -388,6 +409,8 @@ struct ReplayPlay {
   double overlay_scale = 0.0;
   std::deque<Recorded> recorded;
   std::vector<Drag> drags;
+  // The view.* changes the overlay's "View" checkboxes made in a frame, for the next frame's view.
+  std::vector<std::pair<std::string, std::string>> overlay_view;
   render::FrameRenderer* renderer = nullptr;
   render::Overlay* overlay = nullptr;
   SnapshotProducer* producer = nullptr;
@@ -442,6 +465,7 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
     play.overlay = overlay.get();
     play.overlay_scale = overlay->time_scale();
     overlay->set_area(renderer.view_rect());
+    overlay->set_view_layers(play.view);
   }
   play.frame_view(0);
   const VideoWriter* video = nullptr;

@@ -56,8 +56,10 @@ using Kind = ReplayStatement::Kind;
 std::vector<std::string> overlay_widget_paths(std::size_t satellites) {
   std::vector<std::string> paths = {"Status", "Parameters", "Chapter", "Epsilon", "Power n", "Thrusters"};
   for (std::size_t k = 1; k <= satellites; ++k) paths.push_back("Thrusters/Satellite " + std::to_string(k));
-  for (const char* p : {"Gravity", "Gravity/point", "Gravity/J2", "Gravity/harmonics", "Time-scale"})
+  for (const char* p :
+       {"Gravity", "Gravity/point", "Gravity/J2", "Gravity/harmonics", "Time-scale", "View", "View/Orbit rings"})
     paths.emplace_back(p);
+  for (const render::ViewSwitch& s : render::view_switches()) paths.push_back(std::string("View/") + s.label);
   return paths;
 }
 

@@ -97,8 +97,19 @@ class LiveRecordingReplay : public ::testing::Test {
     o.max_frames = kFrames;
     o.record = (dir_ / "session.replay").string();
     o.hash_log = (dir_ / "session.hashes").string();
+    o.layers.ground_tracks = true;  // a layer other than the default: a set at frame 0
     LiveSession session(o);
     session.set_frame_hook([&](const LiveFrame& frame) {
+      // The "View" header, then its "Stars" checkbox: a click each.
+      const char* clicked = frame.frame == 30 ? "View" : frame.frame == 36 ? "View/Stars" : nullptr;
+      if (clicked) {
+        const auto rect = session.widget_rect(clicked);
+        ASSERT_TRUE(rect) << clicked;
+        session.inbox().push({render::InputEvent::move(std::floor(rect->centre_x()), std::floor(rect->centre_y())),
+                              render::InputEvent::press(render::MouseButton::left),
+                              render::InputEvent::release(render::MouseButton::left)});
+        return;
+      }
       // Epsilon from 25 % to 75 % of its track; later the time-scale from 10^4.4 down to 10^4.0.
       const char* widget = frame.frame == 2 ? "Epsilon" : frame.frame == 20 ? "Time-scale" : nullptr;
       if (!widget) return;
@@ -134,6 +145,10 @@ TEST_F(LiveRecordingReplay, RecordingHoldsTheChangesInTheInputFrame) {
   EXPECT_NEAR(std::log10(epsilon), -9.0 + 0.75 * 6.0, 0.05) << recording_;
   EXPECT_NE(recording_.find("applied time-scale "), std::string::npos) << recording_;
   EXPECT_NE(recording_.find("frames 45\n"), std::string::npos) << recording_;
+  // The layers: the start's as a set at frame 0, a "View" checkbox as an applied change.
+  EXPECT_NE(recording_.find("set view.ground-tracks on\napplied view.ground-tracks on\n"), std::string::npos)
+      << recording_;
+  EXPECT_NE(recording_.find("mouse release left\napplied view.stars off\n"), std::string::npos) << recording_;
 }
 
 TEST_F(LiveRecordingReplay, ReplayGivesTheSessionsHashes) {

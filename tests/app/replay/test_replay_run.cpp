@@ -105,6 +105,45 @@ TEST_F(ReplayRun, ClickTogglesAThruster) {
   EXPECT_EQ(sim_hashes(r), sim_hashes(same));
 }
 
+// The overlay's "View" checkboxes: a click acts from the next frame as a `set view.*` there would
+// (the same pictures from then on, checkboxes included), and a recording replays it. The variant
+// that must fail: the set one frame later leaves frame 7 different.
+TEST_F(ReplayRun, ViewCheckboxesActAsASetAtTheNextFrame) {
+  // The header opens on the release in frame 3, so its checkboxes are on screen from frame 4
+  // (at 480x270: at 320x180 the open window is taller than the frame, which the next test sees).
+  // The pointer then moves off the overlay, so that no hovered widget tells the runs apart.
+  const std::string open_view = tandem_header(14, "480x270") + "@frame 1\nclick \"View\"\n";
+  const std::string away = "@frame 10\nmouse move 1 1\n";
+  const ReplayResult clicked = run(open_view + "@frame 4\nclick \"View/Stars\"\nclick \"View/Ground tracks\"\n" + away);
+  // move 4, press 5, release 6; move 7, press 8, release 9.
+  EXPECT_EQ(applied(clicked, "view.stars"), (std::pair<long long, std::string>{6, "off"}));
+  EXPECT_EQ(applied(clicked, "view.ground-tracks"), (std::pair<long long, std::string>{9, "on"}));
+  const auto images_from = [](const ReplayResult& r, std::size_t q) {
+    std::vector<std::uint64_t> out;
+    for (std::size_t k = q; k < r.frames.size(); ++k) out.push_back(r.frames[k].image);
+    return out;
+  };
+  const ReplayResult set =
+      run(open_view + "@frame 7\nset view.stars off\n" + away + "set view.ground-tracks on\n", "set");
+  EXPECT_EQ(images_from(clicked, 10), images_from(set, 10));
+  const ReplayResult late =
+      run(open_view + "@frame 7\nset view.stars off\n" + away + "@frame 11\nset view.ground-tracks on\n", "late");
+  EXPECT_NE(clicked.frames[10].image, late.frames[10].image);
+  EXPECT_EQ(sim_hashes(clicked), sim_hashes(set));  // drawing changes no trajectory
+}
+
+TEST_F(ReplayRun, AClickOutsideTheFrameIsAnError) {
+  try {
+    run(tandem_header(12) + "@frame 1\nclick \"View\"\n@frame 4\nclick \"View/Cross-track\"\n");
+    ADD_FAILURE() << "no error";
+  } catch (const ReplayError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("test.replay:10:1: widget \"View/Cross-track\" reaches outside the 320x180 frame"),
+        std::string::npos)
+        << e.what();
+  }
+}
+
 // Twice: the same sim and image hashes. At two sizes: the same sim hashes, with a click that
 // finds its checkbox wherever the layout puts it. (A drag's value is quantized to the track's
 // whole pixels, so it depends on the size: docs/REPLAY.md.)
@@ -169,7 +208,7 @@ TEST_F(ReplayRun, RecordingReplaysToTheSameHashesAndTheSameFile) {
   // ImGui saw the release (InputQueue: move at 1, press at 2, release at 3).
   EXPECT_NE(
       recording.find(
-          "@frame 1\nmouse move 42 127\nmouse press left\nmouse release left\n@frame 3\napplied thruster.1 off\n"),
+          "@frame 1\nmouse move 42 110\nmouse press left\nmouse release left\n@frame 3\napplied thruster.1 off\n"),
       std::string::npos)
       << recording;
   EXPECT_NE(recording.find("@frame 8\nsnapshot \"s\"\n"), std::string::npos) << recording;
