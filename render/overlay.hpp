@@ -30,9 +30,10 @@
 // clock), nothing is saved (no imgui.ini), and the windows have fixed places, so the same
 // snapshots and input give the same pixels.
 //
-// Keyboard: keys and typed text reach ImGui as from a keyboard; Ctrl+click on "Power n" opens a
-// text field where n can be typed (Enter applies it, Escape cancels). The log sliders take the
-// pointer only (their text is not their value).
+// Keyboard: keys and typed text reach ImGui as from a keyboard; Ctrl+click on "Power n",
+// "Epsilon" or "Time-scale" opens a text field where the value can be typed (Enter applies it,
+// Escape cancels). A typed epsilon keeps its sign (-2e-6 is the attractive law) and may lie
+// outside the slider's range; 0 is refused, as is a time-scale <= 0.
 //
 // Threading: ImGui's current context is a process-wide global; use overlays from one thread at a
 // time. draw() and the destructor make the GL context current.

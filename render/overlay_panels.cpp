@@ -1,6 +1,7 @@
 #include "render/overlay_panels.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // TempInputText: the Ctrl+click field of the log sliders
 
 #include <algorithm>
 #include <cfloat>
@@ -81,16 +82,57 @@ void row(const char* label, float label_width_px) {
   ImGui::SetNextItemWidth(-FLT_MIN);
 }
 
+enum class SliderEdit { none, moved, typing, typed };
+
 // A slider over log10(value) in [log10_min, log10_max] that shows `shown` (the value itself).
-// Returns true when the person moved it, with `value` set to the new value as shown.
-bool log_slider(const char* id, double& value, double log10_min, double log10_max, const std::string& shown) {
+// Returns moved when the person dragged it (with `value` set to the new value as shown), typing
+// while a text field opened by Ctrl+click holds it, and typed when Enter applied that field:
+// `value` is then the typed number as shown (four significant digits), any accepts() admits,
+// inside or outside the slider's range. Escape, or a number accepts() refuses, leaves the value
+// as it was. The field is ImGui's own Ctrl+click field (TempInputText, as SliderScalar opens it)
+// over our text: ImGui 1.86's logarithmic slider cannot serve, as with a "%.3e" format it takes a
+// "logarithmic zero" of 10, which breaks a range of 1e-9..1e-3, and this slider shows a literal.
+template <class Accepts>
+SliderEdit log_slider(const char* id, double& value, double log10_min, double log10_max, const std::string& shown,
+                      std::array<char, 48>& typed, Accepts accepts) {
+  ImGuiWindow* window = ImGui::GetCurrentWindow();
+  const ImGuiID slider_id = window->GetID(id);
+  constexpr ImGuiInputTextFlags kTypedFlags =
+      ImGuiInputTextFlags_CharsScientific | ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll;
+  const auto entered = [&] {
+    char* end = nullptr;
+    const double x = std::strtod(typed.data(), &end);
+    // Refused: as if the field were still open (it closes; nothing is applied).
+    if (end == typed.data() || *end != '\0' || !std::isfinite(x) || !accepts(x)) return SliderEdit::typing;
+    value = as_shown(x);
+    return SliderEdit::typed;
+  };
+  if (ImGui::TempInputIsActive(slider_id)) {
+    // The field in the slider's place (the bounding box SliderScalar gives an unlabelled slider).
+    const ImVec2 at = window->DC.CursorPos;
+    const ImRect box(at, ImVec2(at.x + ImGui::CalcItemWidth(), at.y + ImGui::GetFrameHeight()));
+    ImGui::ItemSize(box, ImGui::GetStyle().FramePadding.y);
+    if (!ImGui::ItemAdd(box, slider_id, &box)) return SliderEdit::typing;
+    if (ImGui::TempInputText(box, slider_id, id, typed.data(), static_cast<int>(typed.size()), kTypedFlags))
+      return entered();
+    return SliderEdit::typing;
+  }
   double x = std::clamp(value > 0.0 ? std::log10(value) : log10_min, log10_min, log10_max);
   // `shown` is the slider's format string: a literal (it has no '%'), so ImGui prints it as is.
-  if (!ImGui::SliderScalar(id, ImGuiDataType_Double, &x, &log10_min, &log10_max, shown.c_str(),
-                           ImGuiSliderFlags_NoInput))
-    return false;
+  const bool moved = ImGui::SliderScalar(id, ImGuiDataType_Double, &x, &log10_min, &log10_max, shown.c_str(),
+                                         ImGuiSliderFlags_NoInput);
+  if (ImGui::IsItemActivated() && ImGui::GetIO().KeyCtrl) {
+    // Ctrl+click: the field opens at once, as ImGui's own does, holding the number shown; the
+    // press moves nothing.
+    const std::string number = shown.substr(0, shown.find_first_not_of("0123456789.eE+-"));  // "x" dropped
+    std::snprintf(typed.data(), typed.size(), "%s", number.c_str());
+    const ImRect box(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
+    ImGui::TempInputText(box, slider_id, id, typed.data(), static_cast<int>(typed.size()), kTypedFlags);
+    return SliderEdit::typing;
+  }
+  if (!moved) return SliderEdit::none;
   value = as_shown(std::pow(10.0, x));
-  return true;
+  return SliderEdit::moved;
 }
 
 // The collapsing header "View" (closed at first, so that the window stays small) with a checkbox
@@ -259,9 +301,19 @@ ParameterChange parameter_window(OverlayControls& controls, const OverlaySymbols
     bool law_edited = false;
     row("Epsilon", label_px);
     // The value follows the drag; the change is reported when the slider is released.
-    log_slider("##epsilon", controls.epsilon, kEpsilonLog10Min, kEpsilonLog10Max,
-               format("%.3e", controls.epsilon_sign * controls.epsilon));
-    law_edited |= ImGui::IsItemDeactivatedAfterEdit();
+    double signed_epsilon = controls.epsilon_sign * controls.epsilon;
+    const SliderEdit edit =
+        log_slider("##epsilon", controls.epsilon, kEpsilonLog10Min, kEpsilonLog10Max, format("%.3e", signed_epsilon),
+                   controls.typed_text, [](double c) { return c != 0.0; });
+    if (edit == SliderEdit::typed) {
+      // A typed value carries its sign: -2e-6 is the attractive law.
+      signed_epsilon = controls.epsilon;
+      controls.epsilon_sign = signed_epsilon < 0.0 ? -1.0 : 1.0;
+      controls.epsilon = std::fabs(signed_epsilon);
+      law_edited = true;
+    } else {
+      law_edited |= edit != SliderEdit::typing && ImGui::IsItemDeactivatedAfterEdit();
+    }
     rects.record("Epsilon", last_slider_rect());
 
     row("Power n", label_px);
@@ -332,7 +384,8 @@ ParameterChange parameter_window(OverlayControls& controls, const OverlaySymbols
 
   row("Time-scale", label_px);
   log_slider("##time-scale", controls.time_scale, kTimeScaleLog10Min, kTimeScaleLog10Max,
-             format("%.3g", controls.time_scale) + symbols.times);
+             format("%.3g", controls.time_scale) + symbols.times, controls.typed_text,
+             [](double v) { return v > 0.0; });
   rects.record("Time-scale", last_slider_rect());
 
   view_section(controls, rects);

@@ -1,6 +1,8 @@
 #pragma once
 // The overlay's two windows (see overlay.hpp), built with Dear ImGui between NewFrame() and
 // Render(). Used by Overlay only.
+#include <array>
+#include <string>
 #include <vector>
 
 #include "render/render_settings.hpp"
@@ -39,6 +41,8 @@ struct OverlayControls {
   ViewLayers layers;            // the view's layers (Overlay::set_view_layers; the "View" checkboxes)
   bool layers_changed = false;  // set by parameter_window when a "View" checkbox was clicked
   bool header_toggled = false;  // set by parameter_window when a collapsing header opened or closed
+  // The text typed into a log slider's Ctrl+click field (one field is open at a time).
+  std::array<char, 48> typed_text{};
 };
 
 // The parameters in force of a snapshot (an empty has_thruster means every satellite has one).

@@ -292,6 +292,47 @@ TEST_F(OverlayInput, TypingAPowerAfterCtrlClick) {
   EXPECT_TRUE(type_power("0").empty());
 }
 
+// The log sliders take typed values too: Ctrl+click on "Epsilon" opens a text field whose value
+// (four significant digits, its sign kept: -2e-6 is the attractive law) Enter applies, also
+// outside the slider's 1e-9..1e-3; 0 is refused, and Escape leaves the law as it was. The
+// variant that must fail: the same typing without Ctrl changes nothing. "Time-scale" takes a
+// typed value > 0 the same way.
+TEST_F(OverlayInput, TypingEpsilonAndTimeScaleAfterCtrlClick) {
+  OverlayScene scene(*context_, width, height);
+  scene.frame();
+  Overlay& overlay = scene.overlay();
+  const auto type_into = [&](const std::string& name, const std::string& text, bool ctrl, OverlayKey end_key) {
+    const WidgetRect r = widget(scene, name);
+    overlay.mouse_move(r.centre_x(), r.centre_y());
+    if (ctrl) overlay.key_press(OverlayKey::ctrl);
+    overlay.mouse_press();
+    overlay.mouse_release();
+    if (ctrl) overlay.key_release(OverlayKey::ctrl);
+    overlay.type_text(text);
+    overlay.key_press(end_key);
+    overlay.key_release(end_key);
+    overlay.mouse_move(1.0f, 1.0f);
+    return play(scene);
+  };
+  std::vector<FrameChange> changes = type_into("Epsilon", "2.71828e-6", true, OverlayKey::enter);
+  ASSERT_EQ(changes.size(), 1u);
+  EXPECT_EQ(describe(changes[0].change), "thrust 2.718e-06 Delta^1");
+  changes = type_into("Epsilon", "-3e-2", true, OverlayKey::enter);  // attractive, beyond the slider's range
+  ASSERT_EQ(changes.size(), 1u);
+  EXPECT_EQ(describe(changes[0].change), "thrust -0.03 Delta^1");
+  EXPECT_TRUE(type_into("Epsilon", "0", true, OverlayKey::enter).empty());
+  EXPECT_TRUE(type_into("Epsilon", "5e-6", true, OverlayKey::escape).empty());
+  // Without Ctrl the click is a slider click: no text field takes the typing (the slider jumps to
+  // the click and reports that, not the typed value).
+  changes = type_into("Epsilon", "5e-6", false, OverlayKey::enter);
+  for (const FrameChange& c : changes) EXPECT_NE(describe(c.change), "thrust 5e-06 Delta^1");
+
+  EXPECT_TRUE(type_into("Time-scale", "2.5e3", true, OverlayKey::enter).empty());  // UI state, no change
+  EXPECT_EQ(overlay.time_scale(), 2500.0);
+  type_into("Time-scale", "-4", true, OverlayKey::enter);
+  EXPECT_EQ(overlay.time_scale(), 2500.0);
+}
+
 // Typed text and modifier keys reach ImGui without disturbing anything (no text field takes them).
 TEST_F(OverlayInput, TextAndModifiersChangeNothingWithoutATextField) {
   OverlayScene scene(*context_, width, height);
