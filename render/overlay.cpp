@@ -112,6 +112,10 @@ struct Overlay::Impl {
     ImGuiStyle& style = ImGui::GetStyle();
     style.ScaleAllSizes(font_px / 13.0f);       // ImGui's sizes are made for its 13 px font
     style.Colors[ImGuiCol_WindowBg].w = 0.78f;  // the scene shows through
+    // The sliders' grab is see-through, so that the value's digits under it stay readable; its
+    // width, which sets the slider's track (and so where a replay's drag lands), is ImGui's.
+    style.Colors[ImGuiCol_SliderGrab].w = 0.45f;
+    style.Colors[ImGuiCol_SliderGrabActive].w = 0.6f;
 
     context.make_current();
     backend = std::make_unique<ImGuiGlBackend>(context.gl(), assets.shader_dir, *io.Fonts);
@@ -242,6 +246,8 @@ void Overlay::push(const Snapshot& snapshot) {
   impl_->history.push(snapshot);
   impl_->current = snapshot;
 }
+
+void Overlay::add_sample(const Snapshot& snapshot) { impl_->history.add_sample(snapshot); }
 
 std::optional<ParameterChange> Overlay::draw(unsigned framebuffer) {
   Impl& m = *impl_;

@@ -3,7 +3,8 @@
 //   - Status (top right of the area, set_area: the 3D view): the date (TT), the simulated time in tu and days, the
 //   time-scale, the
 //     live diagnostics of every pair (theta, etilde, Delta in km) and a strip chart of theta(t)
-//     over the last pushed snapshots, one line per pair in the colour of its second satellite.
+//     over the last frames, with the extremes of the samples between them (add_sample), one line
+//     per pair in the colour of its second satellite.
 //   - Parameters (bottom left of the area), for a single-term law epsilon Delta^n: "Epsilon" (|epsilon| on a
 //     log scale over 1e-9..1e-3, sign kept, four significant digits, the value shown is the value
 //     applied), "Power n" (-3..3 in quarter steps, or typed after Ctrl+click; n = 0, which exerts
@@ -88,6 +89,9 @@ class Overlay {
   // than the previous one restarts the chart). Requires pairs.size() == r.size() - 1 >= 0 and
   // has_thruster.size() == r.size() or 0 (every satellite on), else std::invalid_argument.
   void push(const Snapshot& snapshot);
+  // A simulation sample between frames (a trail state): the strip chart shows the extremes of
+  // theta between frames as well as at them (render/theta_history.hpp).
+  void add_sample(const Snapshot& snapshot);
   // Builds the overlay of the current snapshot and draws it into `framebuffer`
   // (FrameRenderer::framebuffer(), after FrameRenderer::draw()). Returns the parameter changes the
   // person made in this frame; nullopt when there are none. Throws std::logic_error before the

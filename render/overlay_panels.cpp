@@ -268,8 +268,8 @@ void status_window(const Snapshot& snapshot, const ThetaHistory& history, const 
       ImGui::PushID(static_cast<int>(p));
       ImGui::PushStyleColor(ImGuiCol_PlotLines, colour_of_satellite(p + 1));
       if (p > 0) ImGui::PushStyleColor(ImGuiCol_FrameBg, IM_COL32(0, 0, 0, 0));
-      ImGui::PlotLines("##theta", history.series_deg(p).data(), static_cast<int>(history.size()), history.offset(),
-                       nullptr, -range_deg, range_deg, size);
+      ImGui::PlotLines("##theta", history.series_deg(p).data(), history.values(), history.offset(), nullptr, -range_deg,
+                       range_deg, size);
       ImGui::PopStyleColor(p > 0 ? 2 : 1);
       ImGui::PopID();
       if (p == 0) {

@@ -132,6 +132,7 @@ PipelineStats render_once(const SimulationSetup& setup, const BenchOptions& o, i
       overlay->push(snapshot);
       overlay->draw(renderer.framebuffer());
     });
+    pipeline.set_sample_hook([&](const Snapshot& snapshot) { overlay->add_sample(snapshot); });
   }
   pipeline.run();
   return pipeline.stats();

@@ -322,6 +322,7 @@ int draw_frames(const RenderInputs& in, bool checkpointed) {
       overlay->push(snapshot);  // the strip chart takes the frames' snapshots
       if (auto change = overlay->draw(renderer.framebuffer())) producer.submit_asap(std::move(*change));
     });
+    pipeline.set_sample_hook([&](const Snapshot& snapshot) { overlay->add_sample(snapshot); });
   }
   pipeline.set_frame_done([&](const Snapshot& snapshot, long long drawn) {
     timeseries.add(snapshot);

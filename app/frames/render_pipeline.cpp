@@ -147,6 +147,7 @@ bool RenderPipeline::advance_to_frame(Snapshot& frame) {
       frame = std::move(*snapshot);
       return true;
     }
+    if (sample_hook_) sample_hook_(*snapshot);
   }
 }
 

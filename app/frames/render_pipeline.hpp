@@ -114,6 +114,9 @@ class RenderPipeline {
   // Called on the GL thread for each frame between FrameRenderer::draw() and read_rgba(), with the
   // renderer's framebuffer bound (see FrameRenderer): the overlay draws here.
   void set_overlay(SnapshotHook overlay) { overlay_ = std::move(overlay); }
+  // Called with every snapshot that is not a frame (the trail states between frames), after the
+  // renderer has it: the overlay's strip chart takes them (Overlay::add_sample).
+  void set_sample_hook(SnapshotHook hook) { sample_hook_ = std::move(hook); }
   // Called on the GL thread after each frame is handed to the encoder, with the number of frames
   // drawn so far (progress, diagnostics at the frame times).
   void set_frame_done(FrameDone done) { frame_done_ = std::move(done); }
@@ -136,6 +139,7 @@ class RenderPipeline {
   FrameSink& sink_;
   PipelineOptions options_;
   SnapshotHook overlay_;
+  SnapshotHook sample_hook_;
   FrameDone frame_done_;
   PipelineStats stats_;
   bool ran_ = false;

@@ -174,7 +174,10 @@ LiveSessionResult LiveSession::run(const std::atomic<bool>& stop) {
     if (stop.load()) break;
     std::optional<LiveFrameSnapshots> f = m.producer->next();
     if (!f) break;
-    for (const Snapshot& s : f->trail) m.renderer->push(s);
+    for (const Snapshot& s : f->trail) {
+      m.renderer->push(s);
+      m.overlay->add_sample(s);
+    }
     m.renderer->push(f->snapshot);
     m.overlay->push(f->snapshot);
 

@@ -491,6 +491,7 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
       play.feed_input(drawn_frame);
       play.end_of_frame(drawn_frame, overlay->draw(renderer.framebuffer()));
     });
+    pipeline.set_sample_hook([&](const Snapshot& snapshot) { overlay->add_sample(snapshot); });
   }
   pipeline.set_frame_done([&](const Snapshot& snapshot, long long drawn) {
     if (!overlay) play.end_of_frame(drawn - 1, std::nullopt);
