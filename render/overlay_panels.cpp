@@ -259,7 +259,7 @@ void status_window(const Snapshot& snapshot, const ThetaHistory& history, const 
 
   // The strip chart: every pair's theta on the same symmetric scale, drawn as stacked PlotLines
   // over one frame (the later ones with a transparent background), with the zero line.
-  if (history.size() >= 2) {
+  if (history.size() >= 2 && history.pairs() > 0) {  // one satellite: no pair, no chart
     const float range_deg = round_up_125(std::max(history.max_abs_deg(), 1e-3f));
     const ImVec2 at = ImGui::GetCursorScreenPos();
     const ImVec2 size(ImGui::GetContentRegionAvail().x, 4.5f * layout.font_px);
