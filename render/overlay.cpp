@@ -172,6 +172,7 @@ struct Overlay::Impl {
                                static_cast<float>(settings.height_px),
                                static_cast<float>(used.x),
                                area_width_px,
+                               status_max_height_px(used, margin_px),
                                font_px,
                                margin_px,
                                width_px};
@@ -179,6 +180,16 @@ struct Overlay::Impl {
     status_window(snapshot, history, controls, symbols, layout, rects);
     if (!chapter.empty()) chapter_caption(layout);
     return parameter_window(controls, symbols, layout, rects);
+  }
+
+  // The room above the Hill panel when it is inset in the columns the windows use (the split
+  // layout's panel is beside them): the Status window ends a margin above it.
+  float status_max_height_px(const PixelRect& used, float margin_px) const {
+    // A split panel starts at the top (y = 0): it is beside the windows, or (a frame too narrow
+    // for the area) under them whatever their height.
+    const bool below = hill_panel.width > 0 && hill_panel.y > 0 && hill_panel.x < used.x + used.width &&
+                       hill_panel.x + hill_panel.width > used.x;
+    return below ? std::max(0.0f, static_cast<float>(hill_panel.y) - 2.0f * margin_px) : FLT_MAX;
   }
 
   // The chapter's caption, centred at the top between the frame's edge and the status window.
@@ -202,7 +213,8 @@ struct Overlay::Impl {
 
   GlContext& context;
   OverlaySettings settings;
-  PixelRect area;  // where the windows go (set_area)
+  PixelRect area;        // where the windows go (set_area)
+  PixelRect hill_panel;  // what the Status window keeps clear of (set_area); empty: nothing
   float font_px;
   std::vector<unsigned char> font_data;  // the font atlas refers to it, so it outlives the context
   std::unique_ptr<ImGuiContext, ImGuiContextDelete> imgui;
@@ -297,12 +309,13 @@ std::optional<ViewLayers> Overlay::view_change() const {
   return impl_->controls.layers;
 }
 
-void Overlay::set_area(const PixelRect& area) {
+void Overlay::set_area(const PixelRect& area, const PixelRect& hill_panel) {
   const OverlaySettings& s = impl_->settings;
   if (area.x < 0 || area.width < 1 || area.x + area.width > s.width_px)
     throw std::invalid_argument("overlay area " + std::to_string(area.x) + "+" + std::to_string(area.width) +
                                 " is not within the frame's " + std::to_string(s.width_px) + " px");
   impl_->area = area;
+  impl_->hill_panel = hill_panel;
 }
 const std::string& Overlay::chapter() const { return impl_->chapter; }
 float Overlay::font_px() const { return impl_->font_px; }

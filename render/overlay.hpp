@@ -113,9 +113,11 @@ class Overlay {
   // The columns of the frame the windows keep to, from the next draw() on: FrameRenderer::view_rect(),
   // so that in the split layout no window covers the Hill panel. The whole frame until set, and
   // whenever the columns are narrower than two windows of 14 em (a 320x180 split frame). Only its
-  // x and width count (the windows keep to the frame's top and bottom). Throws
-  // std::invalid_argument for columns outside the frame.
-  void set_area(const PixelRect& area);
+  // x and width count (the windows keep to the frame's top and bottom). `hill_panel`
+  // (FrameRenderer::hill_panel_rect()), when it lies in those columns (the inset layout), is kept
+  // clear by the Status window, which then leaves out its strip chart and then its theory line
+  // where they would not fit above it. Throws std::invalid_argument for columns outside the frame.
+  void set_area(const PixelRect& area, const PixelRect& hill_panel = {});
   // The view's layers the "View" checkboxes show (the caller's RenderSettings), from the next draw().
   void set_view_layers(const ViewLayers& layers);
   // The layers as the person set them with a "View" checkbox in the last draw(); nullopt when no

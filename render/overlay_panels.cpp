@@ -211,7 +211,8 @@ void status_window(const Snapshot& snapshot, const ThetaHistory& history, const 
                    const OverlaySymbols& symbols, const OverlayLayout& layout, WidgetRects& rects) {
   ImGui::SetNextWindowPos(ImVec2(layout.area_x_px + layout.area_width_px - layout.margin_px, layout.margin_px),
                           ImGuiCond_Always, ImVec2(1, 0));
-  ImGui::SetNextWindowSizeConstraints(ImVec2(layout.panel_width_px, 0), ImVec2(layout.panel_width_px, FLT_MAX));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(layout.panel_width_px, 0),
+                                      ImVec2(layout.panel_width_px, layout.status_max_height_px));
   ImGui::Begin("Status", nullptr, kFixedWindow | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoInputs);
   record_window("Status", rects);
 
@@ -248,6 +249,14 @@ void status_window(const Snapshot& snapshot, const ThetaHistory& history, const 
       ImGui::Text("%.2f", units::re_to_km(d.distance));
     }
     ImGui::EndTable();
+  }
+  // What still fits above an inset Hill panel: the chart goes first, then the theory's line.
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float room = layout.status_max_height_px - ImGui::GetCursorPosY() - style.WindowPadding.y;
+  const float line_px = ImGui::GetTextLineHeightWithSpacing();
+  const float chart_px = 4.5f * layout.font_px;
+  const bool chart_fits = room >= line_px + chart_px + style.ItemSpacing.y + line_px;
+  if (!snapshot.pairs.empty() && room >= line_px) {
     // The averaged theory's theta period for the parameters in force, or in a few words why the
     // theory does not apply (its validity flag, docs/THEORY.md).
     if (snapshot.theory.valid) {
@@ -259,10 +268,10 @@ void status_window(const Snapshot& snapshot, const ThetaHistory& history, const 
 
   // The strip chart: every pair's theta on the same symmetric scale, drawn as stacked PlotLines
   // over one frame (the later ones with a transparent background), with the zero line.
-  if (history.size() >= 2 && history.pairs() > 0) {  // one satellite: no pair, no chart
+  if (chart_fits && history.size() >= 2 && history.pairs() > 0) {  // one satellite: no pair, no chart
     const float range_deg = round_up_125(std::max(history.max_abs_deg(), 1e-3f));
     const ImVec2 at = ImGui::GetCursorScreenPos();
-    const ImVec2 size(ImGui::GetContentRegionAvail().x, 4.5f * layout.font_px);
+    const ImVec2 size(ImGui::GetContentRegionAvail().x, chart_px);
     for (std::size_t p = 0; p < history.pairs(); ++p) {
       ImGui::SetCursorScreenPos(at);
       ImGui::PushID(static_cast<int>(p));

@@ -65,13 +65,16 @@ struct OverlayLayout {
   // The part of the frame the windows keep to (the 3D view: in the split layout the left half, so
   // that no window covers the Hill panel).
   float area_x_px = 0, area_width_px = 0;
+  // The Status window's height at most (the room above an inset Hill panel); FLT_MAX: no limit.
+  float status_max_height_px = 0;
   float font_px = 0;         // text height
   float margin_px = 0;       // between the windows and the frame's edges
   float panel_width_px = 0;  // width of both windows
 };
 
 // The status window in the top right corner; `history` already holds `snapshot`. Records the
-// window as "Status" in `rects`.
+// window as "Status" in `rects`. Within layout.status_max_height_px it leaves out the strip chart,
+// then the theory's line, where they would not fit.
 void status_window(const Snapshot& snapshot, const ThetaHistory& history, const OverlayControls& controls,
                    const OverlaySymbols& symbols, const OverlayLayout& layout, WidgetRects& rects);
 

@@ -127,7 +127,7 @@ PipelineStats render_once(const SimulationSetup& setup, const BenchOptions& o, i
     overlay = std::make_unique<render::Overlay>(
         *context, render::OverlaySettings{width, height, static_cast<double>(kBenchFps), time_scale},
         render::default_render_assets());
-    overlay->set_area(renderer.view_rect());
+    overlay->set_area(renderer.view_rect(), renderer.hill_panel_rect());
     pipeline.set_overlay([&](const Snapshot& snapshot) {
       overlay->push(snapshot);
       overlay->draw(renderer.framebuffer());

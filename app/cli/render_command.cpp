@@ -243,7 +243,7 @@ std::unique_ptr<render::Overlay> make_overlay(const RenderInputs& in, render::Gl
       render::OverlaySettings{in.settings.width_px, in.settings.height_px, static_cast<double>(in.o.fps), time_scale},
       render::default_render_assets());
   for (const auto& w : overlay->warnings()) std::fprintf(stderr, "formflight render: %s\n", w.c_str());
-  overlay->set_area(renderer.view_rect());
+  overlay->set_area(renderer.view_rect(), renderer.hill_panel_rect());
   return overlay;
 }
 

@@ -128,7 +128,7 @@ LiveSession::LiveSession(const LiveSessionOptions& o) : impl_(std::make_unique<I
   m.overlay = std::make_unique<render::Overlay>(
       *m.context, render::OverlaySettings{m.settings.width_px, m.settings.height_px, o.fps, m.time_scale},
       render::default_render_assets());
-  m.overlay->set_area(m.renderer->view_rect());
+  m.overlay->set_area(m.renderer->view_rect(), m.renderer->hill_panel_rect());
   m.overlay->set_view_layers(o.layers);
   if (!o.record.empty()) {
     m.recorder = std::make_unique<ReplayRecorder>(

@@ -261,7 +261,7 @@ struct ReplayPlay {
     }
     if (changed && q > 0) {
       renderer->set_view(view);
-      if (overlay) overlay->set_area(renderer->view_rect());
+      if (overlay) overlay->set_area(renderer->view_rect(), renderer->hill_panel_rect());
     }
     if (changed && overlay) overlay->set_view_layers(view);
     if (overlay && q > 0 && scales[q] != scales[q - 1]) {
@@ -464,7 +464,7 @@ ReplayResult run_replay(const ReplayTimeline& tl, const ReplayRunOptions& o) {
     for (const auto& w : overlay->warnings()) result.warnings.push_back(w);
     play.overlay = overlay.get();
     play.overlay_scale = overlay->time_scale();
-    overlay->set_area(renderer.view_rect());
+    overlay->set_area(renderer.view_rect(), renderer.hill_panel_rect());
     overlay->set_view_layers(play.view);
   }
   play.frame_view(0);

@@ -43,6 +43,7 @@ RgbaImage frame_zero_in_process(const std::filesystem::path& scenario_file, bool
   if (with_overlay) {
     Overlay overlay(*context, OverlaySettings{width, height, fps, scenario.run.duration_tu * units::time_unit_s * fps},
                     default_render_assets());
+    overlay.set_area(renderer.view_rect(), renderer.hill_panel_rect());  // as the command does
     overlay.push(snapshot);
     EXPECT_FALSE(overlay.draw(renderer.framebuffer()).has_value());
   }

@@ -62,6 +62,27 @@ TEST(OverlayLayout, WithoutTheAreaTheStatusWindowCoversTheHillPanel) {
   EXPECT_TRUE(overlaps(f.status, f.panel));
 }
 
+// The inset layout: the Status window ends above the Hill panel, leaving out its strip chart and
+// theory line where they do not fit (480x270), and everything where they do (1280x720). The
+// variant that must fail: without the panel given, it covers the panel at 480x270.
+TEST(OverlayLayout, TheStatusWindowEndsAboveAnInsetHillPanel) {
+  const auto status = [](int width, int height, bool keep_clear) {
+    auto context = make_gl_context(GlBackend::osmesa, width, height);
+    OverlayScene scene(*context, width, height);
+    if (keep_clear) scene.overlay().set_area(scene.renderer().view_rect(), scene.renderer().hill_panel_rect());
+    scene.frame();
+    scene.frame();
+    return std::make_pair(*scene.overlay().widget_rect("Status"), scene.renderer().hill_panel_rect());
+  };
+  for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{960, 540}, std::pair{480, 270}}) {
+    const auto [window, panel] = status(w, h, true);
+    EXPECT_FALSE(overlaps(window, panel)) << w << "x" << h;
+  }
+  const WidgetRect full = status(1280, 720, false).first;
+  EXPECT_EQ(status(1280, 720, true).first.y_max, full.y_max);  // the chart fits: nothing left out
+  EXPECT_TRUE(overlaps(status(480, 270, false).first, status(480, 270, false).second));
+}
+
 TEST(OverlayLayout, AnAreaOutsideTheFrameIsRefused) {
   auto context = make_gl_context(GlBackend::osmesa, 320, 180);
   OverlayScene scene(*context, 320, 180);
