@@ -110,17 +110,9 @@ TEST_F(RenderGeometry, MarkersSitAtTheProjectedPixelOfTheirPositions) {
 // satellite 1's plane 30 km ahead: the cross-track plot shows what the radial one cannot.
 Snapshot cross_track_snapshot() {
   const double a = units::km_to_re(7000.0), i = 50.0 * units::deg;
-  Snapshot s;
-  for (const KeplerElements& el :
-       {KeplerElements{a, 0.0, i, 0.5, 0.0, 1.0}, KeplerElements{a, 0.001, i + 0.0002, 0.5, 0.0, 0.999},
-        KeplerElements{a, 0.0, i, 0.5, 0.0, 1.0 + units::km_to_re(30.0) / a}}) {
-    const CartesianState c = elements_to_state(el);
-    s.r.push_back(c.r);
-    s.v.push_back(c.v);
-  }
-  const SatelliteDiagnostics d1 = satellite_diagnostics(s.r[0], s.v[0]);
-  for (std::size_t k = 1; k < s.r.size(); ++k)
-    s.pairs.push_back(pair_diagnostics(s.r[0], s.v[0], d1, s.r[k], satellite_diagnostics(s.r[k], s.v[k])));
+  Snapshot s = snapshot_of({{a, 0.0, i, 0.5, 0.0, 1.0},
+                            {a, 0.001, i + 0.0002, 0.5, 0.0, 0.999},
+                            {a, 0.0, i, 0.5, 0.0, 1.0 + units::km_to_re(30.0) / a}});
   s.sun_direction = Vec3(1.0, 0.0, 0.0);
   return s;
 }

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,20 @@
 
 namespace ff::render::test {
 
+// The satellites at these elements, with their pair diagnostics against satellite 1 (t = 0).
+inline Snapshot snapshot_of(std::initializer_list<KeplerElements> elements) {
+  Snapshot s;
+  for (const KeplerElements& el : elements) {
+    const CartesianState c = elements_to_state(el);
+    s.r.push_back(c.r);
+    s.v.push_back(c.v);
+  }
+  const SatelliteDiagnostics d1 = satellite_diagnostics(s.r[0], s.v[0]);
+  for (std::size_t k = 1; k < s.r.size(); ++k)
+    s.pairs.push_back(pair_diagnostics(s.r[0], s.v[0], d1, s.r[k], satellite_diagnostics(s.r[k], s.v[k])));
+  return s;
+}
+
 // Three satellites near a = 7000 km, i = 50 deg: satellite 2 on a 2:1 relative ellipse around
 // satellite 1 (e = 0.003, about 42 x 21 km), satellite 3 on a smaller ellipse 28 km ahead.
 // The Sun lights the ground below the formation from the side, so the terminator is in view.
@@ -34,16 +49,8 @@ inline Snapshot formation_snapshot(double t_tu, double satellite2_along_offset_r
   KeplerElements e1{a, 0.0, 50.0 * units::deg, 30.0 * units::deg, 0.0, M};
   KeplerElements e2{a, 0.003, 50.0 * units::deg, 30.0 * units::deg, 0.0, M + satellite2_along_offset_rad};
   KeplerElements e3{a, 0.0015, 50.0 * units::deg, 30.0 * units::deg, 0.5 * units::pi, M + 0.004 - 0.5 * units::pi};
-  Snapshot s;
+  Snapshot s = snapshot_of({e1, e2, e3});
   s.t_tu = t_tu;
-  for (const auto& el : {e1, e2, e3}) {
-    const CartesianState c = elements_to_state(el);
-    s.r.push_back(c.r);
-    s.v.push_back(c.v);
-  }
-  const SatelliteDiagnostics d1 = satellite_diagnostics(s.r[0], s.v[0]);
-  for (std::size_t k = 1; k < s.r.size(); ++k)
-    s.pairs.push_back(pair_diagnostics(s.r[0], s.v[0], d1, s.r[k], satellite_diagnostics(s.r[k], s.v[k])));
   // The Earth turns so that satellite 1 is over longitude 15 deg E (Africa) at t = 20 tu.
   const Vec3 r1_end = elements_to_state({a, 0.0, 50.0 * units::deg, 30.0 * units::deg, 0.0, 0.9 + n * 20.0}).r;
   s.earth_angle_rad =
